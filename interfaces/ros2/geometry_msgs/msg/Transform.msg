@@ -1,0 +1,3 @@
+# A rigid transform: translation [m] and rotation.
+Vector3 translation
+Quaternion rotation

@@ -1,0 +1,3 @@
+# A twist with the row-major 6x6 covariance of (x, y, z, rot x, rot y, rot z).
+Twist twist
+float64[36] covariance

@@ -1,0 +1,17 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>rosgraph_msgs</name>
+  <version>0.1.0</version>
+  <description>The /clock message of simulated time. Field-for-field identical to ROS 2 Jazzy's, built as Fast DDS types for rtgnav.</description>
+  <maintainer email="dev@rtgnav.invalid">rtgnav developers</maintainer>
+  <license>Apache-2.0</license>
+
+  <buildtool_depend>cmake</buildtool_depend>
+  <buildtool_depend>rtgnav_interface_generator</buildtool_depend>
+  <depend>builtin_interfaces</depend>
+
+  <export>
+    <build_type>cmake</build_type>
+  </export>
+</package>

@@ -1,0 +1,25 @@
+# The power books kept by power_budget, for the planner, the NMPC and viewers.
+uint8 STATE_NOMINAL = 0         # within the cap, battery above its reserve
+uint8 STATE_OVER_LIMIT = 1      # consumed power above the instantaneous cap
+uint8 STATE_LOW_BATTERY = 2     # state of charge at or below the reserve
+uint8 STATE_RECHARGING = 3      # waiting at zero velocity to recharge
+uint8 STATE_STALE = 4           # no power sample for longer than the timeout
+
+std_msgs/Header header
+uint8 state                     # one of STATE_*
+
+float64 available_w             # P_avail now: the instantaneous cap [W]
+float64 consumed_w              # latest P_cons [W]
+float64 base_w                  # P_base [W]
+float64 motion_budget_w         # what motion may draw now: P_avail - P_base (+ battery discharge allowance) [W]
+float64 peak_consumed_w         # highest P_cons since start [W]
+
+float64 battery_soc             # state of charge [0, 1]
+float64 battery_reserve_soc     # the reserve the energy constraint keeps [0, 1]
+float64 battery_energy_wh       # energy stored now [Wh]
+float64 battery_capacity_wh     # [Wh]
+
+float64 energy_consumed_wh      # integral of P_cons since start [Wh]
+float64 energy_available_wh     # integral of P_avail since start [Wh]
+float64 time_over_limit_s       # total time with P_cons > P_avail [s]
+uint32 violation_count          # number of separate episodes over the cap

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The test command (README quick start): on a fresh Debian 12 machine, as root, it
+# installs the Debian packages rtgnav needs, builds the workspace, runs every test with
+# colcon and prints the results. Exits non-zero when a test fails or no test ran.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+source "$here/env.sh"
+cd "$rtgnav_root"
+
+"$here/install_deps.sh"
+"$here/build.sh"
+
+rm -rf build/*/Testing build/*/test_results
+set +e
+"${RTGNAV_COLCON[@]}" test --metas colcon.meta --parallel-workers 1 \
+  --event-handlers console_cohesion+ \
+  --ctest-args --output-on-failure
+test_rc=$?
+set -e
+"${RTGNAV_COLCON[@]}" test-result --verbose | tee log/test-result.txt || true
+
+summary=$(grep -E '^Summary: ' log/test-result.txt | tail -1)
+total=$(sed -nE 's/^Summary: ([0-9]+) tests.*/\1/p' <<<"$summary")
+errors=$(sed -nE 's/.* ([0-9]+) errors.*/\1/p' <<<"$summary")
+failures=$(sed -nE 's/.* ([0-9]+) failures.*/\1/p' <<<"$summary")
+skipped=$(sed -nE 's/.* ([0-9]+) skipped.*/\1/p' <<<"$summary")
+total=${total:-0}; errors=${errors:-0}; failures=${failures:-0}; skipped=${skipped:-0}
+failed=$(( errors + failures ))
+echo "tests: $(( total - failed - skipped )) passed, $failed failed, $skipped skipped"
+
+if [ "$total" -eq 0 ]; then
+  echo "test.sh: no test ran" >&2
+  exit 1
+fi
+if [ "$failed" -ne 0 ] || [ "$test_rc" -ne 0 ]; then
+  echo "test.sh: tests failed (colcon test exit code $test_rc)" >&2
+  exit 1
+fi

@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.16)
+project(rtgnav_tests CXX)
+
+install(FILES package.xml DESTINATION share/${PROJECT_NAME})
+
+include(CTest)
+if(NOT BUILD_TESTING)
+  return()
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(interface_packages
+  builtin_interfaces std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs rmw_dds_common
+  rtgnav_msgs)
+set(interface_targets)
+foreach(pkg IN LISTS interface_packages)
+  find_package(${pkg} REQUIRED)
+  list(APPEND interface_targets ${pkg}::${pkg})
+endforeach()
+
+# One table entry per generated type, from each package's own message list, so the
+# type-name test covers every type any interface package declares.
+set(type_table_includes "")
+set(type_table_entries "")
+foreach(pkg IN LISTS interface_packages)
+  foreach(msg IN LISTS ${pkg}_MESSAGES)
+    string(APPEND type_table_includes "#include \"${pkg}/msg/${msg}PubSubTypes.h\"\n")
+    string(APPEND type_table_entries
+      "    {\"${pkg}\", \"${msg}\", [] { return std::unique_ptr<TopicDataType>(new ${pkg}::msg::${msg}PubSubType()); }},\n")
+  endforeach()
+endforeach()
+configure_file(interfaces/all_interface_types.cpp.in
+               "${CMAKE_CURRENT_BINARY_DIR}/all_interface_types.cpp" @ONLY)
+
+add_executable(test_interfaces
+  interfaces/test_cdr_bytes.cpp
+  interfaces/test_type_names.cpp
+  interfaces/test_rtgnav_msgs_roundtrip.cpp
+  "${CMAKE_CURRENT_BINARY_DIR}/all_interface_types.cpp")
+target_include_directories(test_interfaces PRIVATE interfaces)
+target_link_libraries(test_interfaces PRIVATE ${interface_targets} GTest::gtest_main)
+gtest_discover_tests(test_interfaces DISCOVERY_MODE PRE_TEST)
