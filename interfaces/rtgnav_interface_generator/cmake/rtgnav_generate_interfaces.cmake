@@ -3,7 +3,8 @@
 # Turns the package's .msg files into one shared library of Fast DDS types:
 #   .msg --rosidl_adapter--> .idl --fastddsgen -typeros2 -cs--> C++ (type names pkg::msg::dds_::Name_)
 # and installs what downstream packages need:
-#   include/<pkg>/msg/*.h               generated headers (#include "<pkg>/msg/Name.h")
+#   include/<pkg>/msg/*.h(pp)           generated headers; C++ code includes "<pkg>/msg/<name>.hpp"
+#                                       (as in ROS 2: "sensor_msgs/msg/point_cloud2.hpp")
 #   lib/lib<pkg>__fastdds.so            the types, target <pkg>::<pkg>
 #   share/<pkg>/msg/*.msg, idl/<pkg>/msg/*.idl   sources for packages that depend on this one
 #   share/<pkg>/cmake/<pkg>Config.cmake find_package(<pkg>) sets <pkg>_MESSAGES, <pkg>_MSG_DIR,
@@ -44,10 +45,28 @@ function(rtgnav_generate_interfaces)
     endif()
   endforeach()
 
+  # "PointCloud2" -> "point_cloud2.hpp": the generator owns the naming rule (rosidl's).
+  set(headers)
+  set(msg_args)
+  foreach(msg IN LISTS ARG_MSGS)
+    get_filename_component(msg_path "${msg}" ABSOLUTE)
+    list(APPEND msg_args "${msg_path}")
+  endforeach()
+  execute_process(
+    COMMAND "${RTGNAV_PYTHON_EXECUTABLE}" "${RTGNAV_INTERFACE_GENERATOR_SCRIPT}"
+            --package ${pkg} --output-dir "${gen_dir}" --print-header-names ${msg_args}
+    OUTPUT_VARIABLE header_names OUTPUT_STRIP_TRAILING_WHITESPACE
+    RESULT_VARIABLE header_names_result)
+  if(NOT header_names_result EQUAL 0)
+    message(FATAL_ERROR "rtgnav_generate_interfaces: could not run ${RTGNAV_INTERFACE_GENERATOR_SCRIPT} with ${RTGNAV_PYTHON_EXECUTABLE} (is python3-rosidl installed?)")
+  endif()
+  foreach(header_name IN LISTS header_names)
+    list(APPEND headers "${gen_dir}/cpp/${pkg}/msg/${header_name}")
+  endforeach()
+
   set(msg_paths)
   set(messages)
   set(idl_files)
-  set(headers)
   set(sources)
   foreach(msg IN LISTS ARG_MSGS)
     get_filename_component(msg_path "${msg}" ABSOLUTE)

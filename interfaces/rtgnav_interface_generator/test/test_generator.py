@@ -94,8 +94,12 @@ class GeneratorScriptTest(unittest.TestCase):
         self.assertTrue(idl.startswith('#ifndef demo_msgs__msg__Outer__idl\n'))
         cpp = self.tmp / 'out' / 'cpp' / 'demo_msgs' / 'msg'
         self.assertEqual(sorted(p.name for p in cpp.iterdir()), sorted(
-            f'{n}{s}' for n in ('Inner', 'Outer', 'UsesPoint')
-            for s in ('.h', '.cxx', 'PubSubTypes.h', 'PubSubTypes.cxx')))
+            [f'{n}{s}' for n in ('Inner', 'Outer', 'UsesPoint')
+             for s in ('.h', '.cxx', 'PubSubTypes.h', 'PubSubTypes.cxx')] +
+            ['inner.hpp', 'outer.hpp', 'uses_point.hpp']))
+        traits = (cpp / 'uses_point.hpp').read_text()
+        self.assertIn('#include "demo_msgs/msg/UsesPointPubSubTypes.h"', traits)
+        self.assertIn('using PubSubType = demo_msgs::msg::UsesPointPubSubType;', traits)
         self.assertIn('setName("demo_msgs::msg::dds_::Outer_")',
                       (cpp / 'OuterPubSubTypes.cxx').read_text())
         self.assertIn('const uint8_t KIND_A = 1;', (cpp / 'Inner.h').read_text())

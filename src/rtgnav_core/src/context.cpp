@@ -1,0 +1,311 @@
+#include "rtgnav_core/context.hpp"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+
+#include "dds_guid.hpp"
+#include "rosgraph_msgs/msg/clock.hpp"
+#include "rtgnav_core/graph.hpp"
+#include "rtgnav_core/qos.hpp"
+#include "signal_handling.hpp"
+
+namespace fdds = eprosima::fastdds::dds;
+
+namespace rtgnav {
+namespace {
+
+std::string env(const char* name) {
+  const char* value = std::getenv(name);
+  return value ? value : "";
+}
+
+int domain_id_from_environment() {
+  const std::string text = env("ROS_DOMAIN_ID");
+  if (text.empty()) return 0;
+  char* end = nullptr;
+  const long id = std::strtol(text.c_str(), &end, 10);
+  // 232 is the largest domain id the RTPS port mapping allows (ROS 2 docs).
+  if (*end != '\0' || id < 0 || id > 232) {
+    throw ContextError("ROS_DOMAIN_ID='" + text + "' is not a domain id (an integer 0..232)");
+  }
+  return static_cast<int>(id);
+}
+
+DiscoveryRange discovery_range_from_environment() {
+  const std::string range = env("ROS_AUTOMATIC_DISCOVERY_RANGE");
+  if (range == "LOCALHOST" || range == "OFF") return DiscoveryRange::Localhost;
+  if (!range.empty() && range != "SUBNET" && range != "SYSTEM_DEFAULT") {
+    throw ContextError("ROS_AUTOMATIC_DISCOVERY_RANGE='" + range +
+                       "' is not one of LOCALHOST, SUBNET, SYSTEM_DEFAULT, OFF");
+  }
+  const std::string localhost_only = env("ROS_LOCALHOST_ONLY");
+  if (localhost_only == "1") return DiscoveryRange::Localhost;
+  if (!localhost_only.empty() && localhost_only != "0") {
+    throw ContextError("ROS_LOCALHOST_ONLY='" + localhost_only + "' is not 0 or 1");
+  }
+  return DiscoveryRange::Subnet;
+}
+
+// Forwards Fast DDS discovery of other participants' endpoints to the graph.
+class ParticipantListener : public fdds::DomainParticipantListener {
+ public:
+  explicit ParticipantListener(GraphCache& graph) : graph_(graph) {}
+
+  void on_participant_discovery(fdds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    if (info.status == Info::REMOVED_PARTICIPANT || info.status == Info::DROPPED_PARTICIPANT) {
+      graph_.on_remote_participant_gone(guid_prefix_of(to_gid(info.info.m_guid)));
+    }
+  }
+  void on_subscriber_discovery(fdds::DomainParticipant*,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
+    EndpointInfo endpoint;
+    endpoint.gid = to_gid(info.info.guid());
+    endpoint.is_publisher = false;
+    endpoint.topic_name = info.info.topicName().to_string();
+    endpoint.type_name = info.info.typeName().to_string();
+    endpoint.reliability = info.info.m_qos.m_reliability.kind == fdds::RELIABLE_RELIABILITY_QOS
+                               ? "reliable" : "best_effort";
+    endpoint.durability = info.info.m_qos.m_durability.kind == fdds::VOLATILE_DURABILITY_QOS
+                              ? "volatile" : "transient_local";
+    graph_.on_remote_endpoint(endpoint, info.status != Info::REMOVED_READER);
+  }
+  void on_publisher_discovery(fdds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
+    EndpointInfo endpoint;
+    endpoint.gid = to_gid(info.info.guid());
+    endpoint.is_publisher = true;
+    endpoint.topic_name = info.info.topicName().to_string();
+    endpoint.type_name = info.info.typeName().to_string();
+    endpoint.reliability = info.info.m_qos.m_reliability.kind == fdds::RELIABLE_RELIABILITY_QOS
+                               ? "reliable" : "best_effort";
+    endpoint.durability = info.info.m_qos.m_durability.kind == fdds::VOLATILE_DURABILITY_QOS
+                              ? "volatile" : "transient_local";
+    graph_.on_remote_endpoint(endpoint, info.status != Info::REMOVED_WRITER);
+  }
+
+ private:
+  GraphCache& graph_;
+};
+
+}  // namespace
+
+// Reads /clock into the Context's TimeSource on the DDS thread: simulated time must
+// advance even while every executor thread is busy or waiting on it.
+struct Context::ClockReader : fdds::DataReaderListener {
+  explicit ClockReader(std::shared_ptr<TimeSource> source) : time_source(std::move(source)) {}
+  void on_data_available(fdds::DataReader* reader) override {
+    rosgraph_msgs::msg::Clock clock;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&clock, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data && !time_source->driven_by_executor()) time_source->set(Time(clock.clock()));
+    }
+  }
+  std::shared_ptr<TimeSource> time_source;
+  fdds::DataReader* reader = nullptr;
+};
+
+std::shared_ptr<Context> Context::make(ContextOptions options) {
+  std::shared_ptr<Context> context(new Context(std::move(options)));
+  if (context->options_.install_signal_handlers) install_shutdown_signal_handlers(context);
+  return context;
+}
+
+Context::Context(ContextOptions options)
+    : options_(std::move(options)), logging_(std::make_shared<LoggingConfig>()) {
+  std::vector<std::string> argv = {"rtgnav"};
+  argv.insert(argv.end(), options_.arguments.begin(), options_.arguments.end());
+  try {
+    global_arguments_ = parse_ros_args(argv);
+    for (const auto& level : global_arguments_.log_levels) {
+      if (level.logger_name.empty()) {
+        logging_->set_default_level(parse_log_level(level.level));
+      } else {
+        logging_->set_level(level.logger_name, parse_log_level(level.level));
+      }
+    }
+  } catch (const std::exception& error) {
+    throw ContextError(std::string("bad --ros-args: ") + error.what());
+  }
+  if (options_.gid_size != 16) {
+    throw ContextError("gid_size " + std::to_string(options_.gid_size) +
+                       " is not supported: only 16 (ROS 2 Iron and later)");
+  }
+  domain_id_ = options_.domain_id ? *options_.domain_id : domain_id_from_environment();
+  if (domain_id_ < 0 || domain_id_ > 232) {
+    throw ContextError("domain id " + std::to_string(domain_id_) + " is outside 0..232");
+  }
+  discovery_range_ = options_.discovery_range ? *options_.discovery_range
+                                              : discovery_range_from_environment();
+  graph_ = std::make_unique<GraphCache>(*this);
+  if (options_.enable_dds) create_participant();
+}
+
+void Context::create_participant() {
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (!options_.profiles_file.empty() &&
+      factory->load_XML_profiles_file(options_.profiles_file) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    throw ContextError("cannot load Fast DDS profiles file '" + options_.profiles_file + "'");
+  }
+  // Start from Fast DDS's default participant QoS: it already holds the default profile
+  // of FASTRTPS_DEFAULT_PROFILES_FILE, if the environment names one.
+  fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
+  if (!options_.participant_profile.empty() &&
+      factory->get_participant_qos_from_profile(options_.participant_profile, qos) !=
+          eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    throw ContextError("no participant profile '" + options_.participant_profile +
+                       "' in the loaded Fast DDS profiles");
+  }
+  qos.name("rtgnav");
+  const std::string enclave = "enclave=/;";  // as rmw_fastrtps announces it
+  qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(enclave.begin(), enclave.end()));
+  if (discovery_range_ == DiscoveryRange::Localhost) {
+    // What ROS_LOCALHOST_ONLY=1 makes rmw_fastrtps do: UDP on loopback only, plus shared memory.
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->interfaceWhiteList.emplace_back("127.0.0.1");
+    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    qos.transport().use_builtin_transports = false;
+    qos.transport().user_transports = {shm, udp};
+  }
+  participant_listener_ = std::make_unique<ParticipantListener>(*graph_);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos,
+                                             participant_listener_.get(), fdds::StatusMask::none());
+  if (participant_ == nullptr) {
+    throw ContextError("Fast DDS could not create a participant on domain " +
+                       std::to_string(domain_id_) + " (see its log above)");
+  }
+  dds_publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  dds_subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (dds_publisher_ == nullptr || dds_subscriber_ == nullptr) {
+    throw ContextError("Fast DDS could not create the publisher/subscriber of the participant");
+  }
+  graph_->start();
+}
+
+Context::~Context() {
+  uninstall_shutdown_signal_handlers(this);
+  shutdown("context destroyed");
+  if (participant_ != nullptr) {
+    if (clock_reader_ && clock_reader_->reader) dds_subscriber_->delete_datareader(clock_reader_->reader);
+    graph_.reset();  // deletes its DDS entities
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+}
+
+fdds::Topic* Context::topic_for(const std::string& fully_qualified_topic,
+                               const std::string& dds_type_name,
+                               const std::function<fdds::TopicDataType*()>& make_type) {
+  if (participant_ == nullptr) return nullptr;
+  const std::string dds_name = fully_qualified_topic.rfind("rt/", 0) == 0 ||
+                                       fully_qualified_topic.front() != '/'
+                                   ? fully_qualified_topic
+                                   : "rt" + fully_qualified_topic;
+  std::lock_guard<std::mutex> lock(topics_mutex_);
+  auto found = topics_.find(dds_name);
+  if (found != topics_.end()) {
+    if (found->second->get_type_name() != dds_type_name) {
+      throw std::invalid_argument("topic '" + fully_qualified_topic + "' is already used with type '" +
+                                  ros_type_from_dds(found->second->get_type_name()) +
+                                  "' in this process, not '" + ros_type_from_dds(dds_type_name) + "'");
+    }
+    return found->second;
+  }
+  if (participant_->find_type(dds_type_name).empty()) {
+    fdds::TypeSupport type(make_type());
+    if (type.register_type(participant_) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      throw ContextError("cannot register type '" + dds_type_name + "'");
+    }
+  }
+  fdds::Topic* topic = participant_->create_topic(dds_name, dds_type_name, fdds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) throw ContextError("cannot create DDS topic '" + dds_name + "'");
+  topics_.emplace(dds_name, topic);
+  return topic;
+}
+
+void Context::add_intra_process_writer(const std::array<uint8_t, 16>& guid) {
+  std::lock_guard<std::mutex> lock(intra_writers_mutex_);
+  intra_writers_.push_back(guid);
+}
+
+void Context::remove_intra_process_writer(const std::array<uint8_t, 16>& guid) {
+  std::lock_guard<std::mutex> lock(intra_writers_mutex_);
+  intra_writers_.erase(std::remove(intra_writers_.begin(), intra_writers_.end(), guid),
+                       intra_writers_.end());
+}
+
+bool Context::is_intra_process_writer(const std::array<uint8_t, 16>& guid) const {
+  std::lock_guard<std::mutex> lock(intra_writers_mutex_);
+  return std::find(intra_writers_.begin(), intra_writers_.end(), guid) != intra_writers_.end();
+}
+
+const std::shared_ptr<TimeSource>& Context::time_source() {
+  std::lock_guard<std::mutex> lock(time_source_mutex_);
+  if (!time_source_) {
+    time_source_ = std::make_shared<TimeSource>();
+    if (participant_ != nullptr) subscribe_clock();
+  }
+  return time_source_;
+}
+
+void Context::subscribe_clock() {
+  fdds::Topic* topic = topic_for<rosgraph_msgs::msg::Clock>("/clock");
+  clock_reader_ = std::make_unique<ClockReader>(time_source_);
+  // rclcpp's ClockQoS: best effort, keep last 1 — matches reliable and best-effort publishers.
+  fdds::DataReaderQos reader_qos = fdds::DATAREADER_QOS_DEFAULT;
+  reader_qos.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+  reader_qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  reader_qos.history().depth = 1;
+  clock_reader_->reader = dds_subscriber_->create_datareader(topic, reader_qos, clock_reader_.get());
+  if (clock_reader_->reader == nullptr) throw ContextError("cannot subscribe to /clock");
+}
+
+void Context::shutdown(const std::string& reason) {
+  std::vector<std::function<void()>> callbacks;
+  {
+    std::lock_guard<std::mutex> lock(shutdown_mutex_);
+    if (shut_down_.exchange(true)) return;
+    shutdown_reason_ = reason;
+    for (auto& entry : shutdown_callbacks_) callbacks.push_back(entry.second);
+  }
+  for (auto& callback : callbacks) callback();
+}
+
+size_t Context::add_shutdown_callback(std::function<void()> callback) {
+  std::lock_guard<std::mutex> lock(shutdown_mutex_);
+  shutdown_callbacks_.emplace_back(next_shutdown_callback_id_, std::move(callback));
+  return next_shutdown_callback_id_++;
+}
+
+void Context::remove_shutdown_callback(size_t id) {
+  std::lock_guard<std::mutex> lock(shutdown_mutex_);
+  shutdown_callbacks_.erase(
+      std::remove_if(shutdown_callbacks_.begin(), shutdown_callbacks_.end(),
+                     [id](const auto& entry) { return entry.first == id; }),
+      shutdown_callbacks_.end());
+}
+
+std::shared_ptr<Context> default_context() {
+  // The one process-wide context, as rclcpp's default context.
+  static std::shared_ptr<Context> context = Context::make();
+  return context;
+}
+
+}  // namespace rtgnav

@@ -1,0 +1,113 @@
+#include "rtgnav_core/publisher.hpp"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+
+#include "dds_guid.hpp"
+#include "dds_qos.hpp"
+
+namespace fdds = eprosima::fastdds::dds;
+
+namespace rtgnav {
+
+// Counts the readers of other participants that matched, so volatile samples nobody
+// outside this Context would read are never serialized.
+struct PublisherBase::WriterListener : fdds::DataWriterListener {
+  explicit WriterListener(std::array<uint8_t, 12> own_prefix) : own_prefix(own_prefix) {}
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& status) override {
+    const Gid reader = to_gid(status.last_subscription_handle);
+    if (guid_prefix_of(reader) == own_prefix) return;
+    std::lock_guard<std::mutex> lock(mutex);
+    if (status.current_count_change > 0) {
+      remote_readers.insert(reader);
+    } else if (status.current_count_change < 0) {
+      remote_readers.erase(reader);
+    }
+  }
+  size_t remote_count() const {
+    std::lock_guard<std::mutex> lock(mutex);
+    return remote_readers.size();
+  }
+  std::array<uint8_t, 12> own_prefix;
+  mutable std::mutex mutex;
+  std::set<Gid> remote_readers;
+};
+
+PublisherBase::PublisherBase(std::shared_ptr<Context> context, const NodeName& node,
+                             const std::string& topic_name, const std::string& dds_type_name,
+                             fdds::Topic* topic, const QoS& qos, bool use_intra_process)
+    : context_(std::move(context)), node_(node), topic_name_(topic_name), qos_(qos),
+      use_intra_process_(use_intra_process) {
+  if (use_intra_process_) {
+    intra_process_id_ = context_->intra_process().add_publisher(topic_name_, dds_type_name, qos_);
+  }
+  if (context_->dds_enabled()) {
+    listener_ = std::make_unique<WriterListener>(
+        guid_prefix_of(to_gid(context_->participant()->guid())));
+    writer_ = context_->dds_publisher()->create_datawriter(topic, to_writer_qos(qos_), listener_.get(),
+                                                           fdds::StatusMask::publication_matched());
+    if (writer_ == nullptr) {
+      throw ContextError("cannot create a DDS writer for '" + topic_name_ + "' with QoS " +
+                         qos_.to_string());
+    }
+    gid_ = to_gid(writer_->guid());
+    if (use_intra_process_) context_->add_intra_process_writer(gid_);
+  }
+  if (!context_->dds_enabled()) gid_ = context_->graph().make_synthetic_gid();
+  EndpointInfo endpoint;
+  endpoint.gid = gid_;
+  endpoint.is_publisher = true;
+  endpoint.topic_name = topic_name_;
+  endpoint.type_name = ros_type_from_dds(dds_type_name);
+  endpoint.local = true;
+  context_->graph().add_endpoint(node_, endpoint);
+}
+
+PublisherBase::~PublisherBase() {
+  context_->graph().remove_endpoint(node_, gid_);
+  if (use_intra_process_) context_->intra_process().remove_publisher(intra_process_id_);
+  if (writer_ != nullptr) {
+    if (use_intra_process_) context_->remove_intra_process_writer(gid_);
+    context_->dds_publisher()->delete_datawriter(writer_);
+  }
+}
+
+size_t PublisherBase::get_intra_process_subscription_count() const {
+  return use_intra_process_ ? context_->intra_process().matching_subscription_count(intra_process_id_) : 0;
+}
+
+size_t PublisherBase::get_remote_subscription_count() const {
+  return listener_ ? listener_->remote_count() : 0;
+}
+
+size_t PublisherBase::get_subscription_count() const {
+  return get_intra_process_subscription_count() + get_remote_subscription_count();
+}
+
+bool PublisherBase::needs_intra_process_copy() const {
+  return use_intra_process_ && (qos_.durability() == Durability::TransientLocal ||
+                                get_intra_process_subscription_count() > 0);
+}
+
+bool PublisherBase::dds_write_needed() const {
+  if (writer_ == nullptr) return false;
+  // Without intra-process delivery, local readers read over DDS too; transient-local
+  // samples must be kept for readers that join later.
+  return !use_intra_process_ || qos_.durability() == Durability::TransientLocal ||
+         listener_->remote_count() > 0;
+}
+
+void PublisherBase::publish_shared(const std::shared_ptr<const void>& message, const void* raw) {
+  if (use_intra_process_) context_->intra_process().publish(intra_process_id_, message);
+  publish_serialized_only(raw);
+}
+
+void PublisherBase::publish_serialized_only(const void* raw) {
+  if (!dds_write_needed()) return;
+  // DataWriter::write takes void*; it only reads the sample.
+  if (writer_->write(const_cast<void*>(raw))) context_->dds_samples_written.fetch_add(1);
+}
+
+}  // namespace rtgnav
