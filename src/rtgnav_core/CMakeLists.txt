@@ -20,6 +20,7 @@ add_library(rtgnav_core SHARED
   src/context.cpp
   src/executor.cpp
   src/graph.cpp
+  src/humble_discovery_info_type.cpp
   src/intra_process.cpp
   src/logger.cpp
   src/names.cpp

@@ -45,6 +45,13 @@ int domain_id_from_environment() {
   return static_cast<int>(id);
 }
 
+size_t gid_size_from_environment() {
+  const std::string text = env("RTGNAV_GID_SIZE");
+  if (text.empty()) return 16;
+  if (text == "16" || text == "24") return std::stoul(text);
+  throw ContextError("RTGNAV_GID_SIZE='" + text + "' is not 16 (ROS 2 Iron and later) or 24 (Humble)");
+}
+
 DiscoveryRange discovery_range_from_environment() {
   const std::string range = env("ROS_AUTOMATIC_DISCOVERY_RANGE");
   if (range == "LOCALHOST" || range == "OFF") return DiscoveryRange::Localhost;
@@ -144,9 +151,10 @@ Context::Context(ContextOptions options)
   } catch (const std::exception& error) {
     throw ContextError(std::string("bad --ros-args: ") + error.what());
   }
-  if (options_.gid_size != 16) {
-    throw ContextError("gid_size " + std::to_string(options_.gid_size) +
-                       " is not supported: only 16 (ROS 2 Iron and later)");
+  gid_size_ = options_.gid_size != 0 ? options_.gid_size : gid_size_from_environment();
+  if (gid_size_ != 16 && gid_size_ != 24) {
+    throw ContextError("gid size " + std::to_string(gid_size_) +
+                       " is not one of 16 (ROS 2 Iron and later) or 24 (Humble)");
   }
   domain_id_ = options_.domain_id ? *options_.domain_id : domain_id_from_environment();
   if (domain_id_ < 0 || domain_id_ > 232) {

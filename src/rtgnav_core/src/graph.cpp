@@ -13,6 +13,7 @@
 
 #include "dds_guid.hpp"
 #include "dds_qos.hpp"
+#include "humble_discovery_info_type.hpp"
 #include "rmw_dds_common/msg/participant_entities_info.hpp"
 #include "rtgnav_core/context.hpp"
 
@@ -95,7 +96,11 @@ GraphCache::~GraphCache() {
 }
 
 void GraphCache::start() {
-  auto* topic = context_.topic_for<rmw_dds_common::msg::ParticipantEntitiesInfo>("ros_discovery_info");
+  using Support = MessageTypeSupport<rmw_dds_common::msg::ParticipantEntitiesInfo>;
+  const bool humble = context_.gid_size() == HumbleParticipantEntitiesInfoType::kGidSize;
+  auto* topic = context_.topic_for("ros_discovery_info", Support::dds_type_name(), [humble] {
+    return humble ? new HumbleParticipantEntitiesInfoType() : new Support::PubSubType();
+  });
   // As rmw_dds_common: reliable, transient local, keep last 1.
   const QoS qos = TransientLocalQoS(1);
   discovery_ = std::make_unique<DiscoveryTopic>(*this);

@@ -189,4 +189,23 @@ TEST_F(DdsTest, GraphSeesNodesTopicsAndTypesOfOtherProcesses) {
   }));
 }
 
+// The container loads both demo components by class name from the component index and
+// runs them on the discrete-event executor for 3 s of simulated time.
+TEST_F(DdsTest, ContainerLoadsComponentsByClassName) {
+  ChildProcess container(RTGNAV_CONTAINER_EXE, {"--executor", "discrete-event", "--sim-duration", "3.5",
+                                                "rtgnav_demo::Talker", "rtgnav_demo::Listener:ear"});
+  ASSERT_TRUE(wait_until([&] { return container.output().find("I heard: [Hello World: 3]") != std::string::npos; }))
+      << container.output();
+  const std::string output = container.output();
+  EXPECT_NE(output.find("loaded rtgnav_demo::Listener as /ear"), std::string::npos) << output;
+  EXPECT_NE(output.find("[ear]: I heard: [Hello World: 1]"), std::string::npos) << output;
+  EXPECT_EQ(output.find("Hello World: 4"), std::string::npos) << "3.5 s of sim time: three messages";
+
+  ChildProcess unknown(RTGNAV_CONTAINER_EXE, {"no_such::Component"});
+  ASSERT_TRUE(wait_until([&] { return unknown.output().find("FATAL") != std::string::npos; }));
+  EXPECT_NE(unknown.output().find("component 'no_such::Component' not found"), std::string::npos)
+      << unknown.output();
+  EXPECT_NE(unknown.output().find("rtgnav_demo::Talker"), std::string::npos) << "lists known classes";
+}
+
 }  // namespace

@@ -7,6 +7,7 @@
 //   ROS_LOCALHOST_ONLY=1 or ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
 //                                      UDPv4 on 127.0.0.1 plus shared memory only
 //   FASTRTPS_DEFAULT_PROFILES_FILE     Fast DDS XML profiles (its default participant profile)
+//   RTGNAV_GID_SIZE=24                 ros_discovery_info for ROS 2 Humble peers (default 16)
 // and announces USER_DATA "enclave=/;" as rmw_fastrtps does.
 #pragma once
 
@@ -50,7 +51,8 @@ struct ContextOptions {
   std::string participant_profile;  // a participant profile name in those files
   bool enable_dds = true;        // false: intra-process only, no participant at all
   std::vector<std::string> arguments;  // process-wide --ros-args, e.g. argv of main()
-  size_t gid_size = 16;          // ros_discovery_info gid bytes: 16 (Iron and later); 24 (Humble)
+  size_t gid_size = 0;           // ros_discovery_info gid bytes: 16 (Iron and later), 24 (Humble);
+                                 // 0: RTGNAV_GID_SIZE, else 16
   bool install_signal_handlers = false;  // SIGINT/SIGTERM shut the context down (executables)
 };
 
@@ -71,6 +73,7 @@ class Context : public std::enable_shared_from_this<Context> {
   eprosima::fastdds::dds::Publisher* dds_publisher() const { return dds_publisher_; }
   eprosima::fastdds::dds::Subscriber* dds_subscriber() const { return dds_subscriber_; }
   int domain_id() const { return domain_id_; }
+  size_t gid_size() const { return gid_size_; }
   DiscoveryRange discovery_range() const { return discovery_range_; }
   const ContextOptions& options() const { return options_; }
   const RosArgs& global_arguments() const { return global_arguments_; }
@@ -116,6 +119,7 @@ class Context : public std::enable_shared_from_this<Context> {
   ContextOptions options_;
   RosArgs global_arguments_;
   int domain_id_ = 0;
+  size_t gid_size_ = 16;
   DiscoveryRange discovery_range_ = DiscoveryRange::Subnet;
   std::unique_ptr<eprosima::fastdds::dds::DomainParticipantListener> participant_listener_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
