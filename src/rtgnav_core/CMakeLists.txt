@@ -72,3 +72,12 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(test)
 endif()
+
+# Benchmarks (not run by the tests): build/rtgnav_core/rtgnav_core_bench
+find_package(benchmark QUIET)
+find_package(sensor_msgs QUIET)
+if(benchmark_FOUND AND sensor_msgs_FOUND)
+  add_executable(rtgnav_core_bench bench/rtgnav_core_bench.cpp)
+  target_link_libraries(rtgnav_core_bench PRIVATE rtgnav_core sensor_msgs::sensor_msgs benchmark::benchmark)
+  install(TARGETS rtgnav_core_bench DESTINATION lib/${PROJECT_NAME})
+endif()

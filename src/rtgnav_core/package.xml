@@ -18,7 +18,7 @@
 
   <test_depend>libgtest-dev</test_depend>
   <test_depend>libbenchmark-dev</test_depend>
-  <test_depend>sensor_msgs</test_depend>
+  <build_depend>sensor_msgs</build_depend>  <!-- the benchmark -->
 
   <export>
     <build_type>cmake</build_type>

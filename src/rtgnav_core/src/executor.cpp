@@ -95,7 +95,12 @@ void Executor::run(const std::shared_ptr<Executable>& executable) {
   notify();  // the group is free again: other threads may have work waiting for it
 }
 
-void Executor::wait_for_work(std::optional<Duration> max_wait) {
+uint64_t Executor::wake_count() {
+  std::lock_guard<std::mutex> lock(wait_mutex_);
+  return wake_count_;
+}
+
+void Executor::wait_for_work(uint64_t seen, std::optional<Duration> max_wait) {
   // Sleep until woken (data, a new entity, /clock, shutdown) or the next wall-clock
   // timer deadline. Sim-time deadlines need no timeout: /clock wakes us.
   std::optional<std::chrono::steady_clock::time_point> until;
@@ -110,8 +115,8 @@ void Executor::wait_for_work(std::optional<Duration> max_wait) {
       if (!until || at < *until) until = at;
     }
   }
+  // `seen` was read before the caller looked for work: a wake-up in between is not lost.
   std::unique_lock<std::mutex> lock(wait_mutex_);
-  const uint64_t seen = wake_count_;
   auto woken = [&] { return wake_count_ != seen; };
   if (until) {
     wake_.wait_until(lock, *until, woken);
@@ -131,13 +136,14 @@ void Executor::spin_some() {
 bool Executor::spin_once(Duration timeout) {
   const auto end = std::chrono::steady_clock::now() + timeout.to_chrono();
   while (!should_stop()) {
+    const uint64_t seen = wake_count();
     if (auto executable = take_ready()) {
       run(executable);
       return true;
     }
     const auto left = end - std::chrono::steady_clock::now();
     if (left <= std::chrono::nanoseconds(0)) return false;
-    wait_for_work(Duration(left));
+    wait_for_work(seen, Duration(left));
   }
   return false;
 }
@@ -154,10 +160,11 @@ bool Executor::spin_until(const std::function<bool()>& done, Duration timeout) {
 
 void SingleThreadedExecutor::spin() {
   while (!should_stop()) {
+    const uint64_t seen = wake_count();
     if (auto executable = take_ready()) {
       run(executable);
     } else {
-      wait_for_work(std::nullopt);
+      wait_for_work(seen, std::nullopt);
     }
   }
 }
@@ -169,10 +176,11 @@ MultiThreadedExecutor::MultiThreadedExecutor(size_t thread_count)
 void MultiThreadedExecutor::spin() {
   auto worker = [this] {
     while (!should_stop()) {
+      const uint64_t seen = wake_count();
       if (auto executable = take_ready()) {
         run(executable);
       } else {
-        wait_for_work(std::nullopt);
+        wait_for_work(seen, std::nullopt);
       }
     }
   };

@@ -44,7 +44,10 @@ class Executor {
  protected:
   std::shared_ptr<Executable> take_ready();
   void run(const std::shared_ptr<Executable>& executable);
-  void wait_for_work(std::optional<Duration> max_wait);
+  uint64_t wake_count();
+  // Sleeps until a wake-up after `seen` (see wake_count()), a wall-clock timer deadline,
+  // or max_wait.
+  void wait_for_work(uint64_t seen, std::optional<Duration> max_wait);
   bool should_stop() const;
   void notify();
   std::vector<std::shared_ptr<Node>> nodes() const;
