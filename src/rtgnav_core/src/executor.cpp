@@ -242,17 +242,24 @@ void DiscreteEventExecutor::spin() {
   }
 }
 
-void DiscreteEventExecutor::spin_until_time(Time end) {
-  while (!should_stop()) {
+bool DiscreteEventExecutor::step(Time limit) {
+  if (auto executable = take_ready()) {
+    run(executable);
     run_until_quiescent();
-    const auto next = next_sim_deadline();
-    if (!next || *next > end) {
-      if (now() < end) advance_to(end);
-      run_until_quiescent();
-      return;
-    }
-    advance_to(std::max(*next, now()));
+    return true;
   }
+  const auto next = next_sim_deadline();
+  if (!next || *next > limit) {
+    if (now() < limit) advance_to(limit);
+    return false;
+  }
+  advance_to(std::max(*next, now()));
+  return true;
+}
+
+void DiscreteEventExecutor::spin_until_time(Time end) {
+  while (!should_stop() && step(end)) {}
+  run_until_quiescent();  // what is due exactly at `end`
 }
 
 void spin(const std::shared_ptr<Node>& node) {

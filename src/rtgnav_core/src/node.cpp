@@ -153,6 +153,30 @@ std::vector<std::shared_ptr<Executable>> Node::get_executables() {
   return alive;
 }
 
+void Node::add_publisher(const std::shared_ptr<PublisherBase>& publisher) {
+  std::lock_guard<std::mutex> lock(executables_mutex_);
+  publishers_.push_back(publisher);
+}
+
+std::vector<std::shared_ptr<PublisherBase>> Node::get_publishers() {
+  std::lock_guard<std::mutex> lock(executables_mutex_);
+  std::vector<std::shared_ptr<PublisherBase>> alive;
+  for (const auto& weak : publishers_) {
+    if (auto publisher = weak.lock()) alive.push_back(std::move(publisher));
+  }
+  return alive;
+}
+
+std::vector<std::shared_ptr<SubscriptionBase>> Node::get_subscriptions() {
+  std::vector<std::shared_ptr<SubscriptionBase>> subscriptions;
+  for (auto& executable : get_executables()) {
+    if (auto subscription = std::dynamic_pointer_cast<SubscriptionBase>(executable)) {
+      subscriptions.push_back(std::move(subscription));
+    }
+  }
+  return subscriptions;
+}
+
 size_t Node::count_publishers(const std::string& topic_name) const {
   return context_->graph().count_publishers(resolve_topic_name(topic_name));
 }

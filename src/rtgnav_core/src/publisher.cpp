@@ -38,8 +38,8 @@ struct PublisherBase::WriterListener : fdds::DataWriterListener {
 PublisherBase::PublisherBase(std::shared_ptr<Context> context, const NodeName& node,
                              const std::string& topic_name, const std::string& dds_type_name,
                              fdds::Topic* topic, const QoS& qos, bool use_intra_process)
-    : context_(std::move(context)), node_(node), topic_name_(topic_name), qos_(qos),
-      use_intra_process_(use_intra_process) {
+    : context_(std::move(context)), node_(node), topic_name_(topic_name),
+      type_name_(ros_type_from_dds(dds_type_name)), qos_(qos), use_intra_process_(use_intra_process) {
   if (use_intra_process_) {
     intra_process_id_ = context_->intra_process().add_publisher(topic_name_, dds_type_name, qos_);
   }
@@ -60,7 +60,9 @@ PublisherBase::PublisherBase(std::shared_ptr<Context> context, const NodeName& n
   endpoint.gid = gid_;
   endpoint.is_publisher = true;
   endpoint.topic_name = topic_name_;
-  endpoint.type_name = ros_type_from_dds(dds_type_name);
+  endpoint.type_name = type_name_;
+  endpoint.reliability = qos_.reliability() == Reliability::BestEffort ? "best_effort" : "reliable";
+  endpoint.durability = qos_.durability() == Durability::TransientLocal ? "transient_local" : "volatile";
   endpoint.local = true;
   context_->graph().add_endpoint(node_, endpoint);
 }
@@ -101,10 +103,13 @@ bool PublisherBase::dds_write_needed() const {
 
 void PublisherBase::publish_shared(const std::shared_ptr<const void>& message, const void* raw) {
   if (use_intra_process_) context_->intra_process().publish(intra_process_id_, message);
-  publish_serialized_only(raw);
+  write_to_dds(raw);
 }
 
-void PublisherBase::publish_serialized_only(const void* raw) {
+void PublisherBase::publish_serialized_only(const void* raw) { write_to_dds(raw); }
+
+void PublisherBase::write_to_dds(const void* raw) {
+  published_.fetch_add(1);
   if (!dds_write_needed()) return;
   // DataWriter::write takes void*; it only reads the sample.
   if (writer_->write(const_cast<void*>(raw))) context_->dds_samples_written.fetch_add(1);

@@ -33,6 +33,7 @@ SubscriptionBase::SubscriptionBase(std::shared_ptr<Context> context, const NodeN
                                    fdds::Topic* topic, const QoS& qos, bool use_intra_process,
                                    std::shared_ptr<Waker> waker)
     : context_(std::move(context)), node_(node), topic_name_(topic_name), type_name_(dds_type_name),
+      ros_type_name_(ros_type_from_dds(dds_type_name)),
       topic_(topic), qos_(qos), use_intra_process_(use_intra_process), waker_(std::move(waker)) {}
 
 void SubscriptionBase::start() {
@@ -57,7 +58,9 @@ void SubscriptionBase::start() {
   endpoint.gid = gid_;
   endpoint.is_publisher = false;
   endpoint.topic_name = topic_name_;
-  endpoint.type_name = ros_type_from_dds(type_name_);
+  endpoint.type_name = ros_type_name_;
+  endpoint.reliability = qos_.reliability() == Reliability::Reliable ? "reliable" : "best_effort";
+  endpoint.durability = qos_.durability() == Durability::TransientLocal ? "transient_local" : "volatile";
   endpoint.local = true;
   context_->graph().add_endpoint(node_, endpoint);
 }

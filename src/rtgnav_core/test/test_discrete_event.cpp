@@ -5,10 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "rtgnav_core/component.hpp"
 #include "rtgnav_core/executor.hpp"
 #include "std_msgs/msg/int64.hpp"
-#include "std_msgs/msg/string.hpp"
 
 namespace {
 
@@ -76,24 +74,6 @@ TEST(DiscreteEventExecutor, TimersFireAtExactSimulatedTimes) {
   EXPECT_EQ(log, expected);
 }
 
-// The Talker component tested in isolation: the test listens on chatter and drives time.
-TEST(TalkerComponent, PublishesOncePerPeriodOfSimulatedTime) {
-  auto context = intra_context();
-  auto talker = rtgnav::load_component(
-      "rtgnav_demo::Talker", sim_time_options(context).append_parameter_override("period_s", 0.5));
-  auto probe = std::make_shared<rtgnav::Node>("probe", sim_time_options(context));
-  std::vector<std::pair<int64_t, std::string>> heard;
-  auto subscription = probe->create_subscription<std_msgs::msg::String>(
-      "/chatter", rtgnav::QoS(10), [&](const std_msgs::msg::String& m) {
-        heard.emplace_back(probe->now().nanoseconds(), m.data());
-      });
-  rtgnav::DiscreteEventExecutor executor(context);
-  executor.add_node(talker);
-  executor.add_node(probe);
-  executor.spin_for(rtgnav::Duration::from_seconds(1.6));
-  const std::vector<std::pair<int64_t, std::string>> expected = {
-      {500000000, "Hello World: 1"}, {1000000000, "Hello World: 2"}, {1500000000, "Hello World: 3"}};
-  EXPECT_EQ(heard, expected);
-}
+// The Talker and Listener components in isolation: src/rtgnav_testing/test (the test kit).
 
 }  // namespace

@@ -94,6 +94,10 @@ class DiscreteEventExecutor : public Executor {
   // Runs until the simulated clock reaches `end` (callbacks due at `end` included).
   void spin_until_time(Time end);
   void spin_for(Duration duration) { spin_until_time(now() + duration); }
+  // One event step: runs every ready callback (true) or, if none is ready, moves the clock
+  // to the next timer deadline if it is at most `limit` (true), else to `limit` (false:
+  // nothing is left before it; what is due exactly at `limit` has not run yet).
+  bool step(Time limit);
   Time now() const { return context_->time_source()->now(); }
 
  private:

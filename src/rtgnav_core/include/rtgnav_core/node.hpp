@@ -66,9 +66,11 @@ class Node : public std::enable_shared_from_this<Node> {
                   "include the message's \"<pkg>/msg/<name>.hpp\" header (it declares its type support)");
     const std::string resolved = resolve_topic_name(topic_name);
     auto* topic = context_->topic_for<T>(resolved);
-    return std::make_shared<Publisher<T>>(context_, name_, resolved,
-                                          MessageTypeSupport<T>::dds_type_name(), topic, qos,
-                                          use_intra_process_);
+    auto publisher = std::make_shared<Publisher<T>>(context_, name_, resolved,
+                                                    MessageTypeSupport<T>::dds_type_name(), topic,
+                                                    qos, use_intra_process_);
+    add_publisher(publisher);
+    return publisher;
   }
 
   // callback: void(std::shared_ptr<const T>) or void(const T&).
@@ -131,6 +133,9 @@ class Node : public std::enable_shared_from_this<Node> {
 
   // For executors: the node's live subscriptions and timers, in creation order.
   std::vector<std::shared_ptr<Executable>> get_executables();
+  // For introspection (test kit, tools): the node's live publishers and subscriptions.
+  std::vector<std::shared_ptr<PublisherBase>> get_publishers();
+  std::vector<std::shared_ptr<SubscriptionBase>> get_subscriptions();
   const std::shared_ptr<Waker>& get_waker() const { return waker_; }
 
  private:
@@ -142,6 +147,7 @@ class Node : public std::enable_shared_from_this<Node> {
                          std::string, T>>;
 
   void add_executable(std::shared_ptr<Executable> executable, std::shared_ptr<CallbackGroup> group);
+  void add_publisher(const std::shared_ptr<PublisherBase>& publisher);
   static std::map<std::string, NodeParameters::Override> collect_overrides(
       const Context& context, const RosArgs& node_arguments, const NodeOptions& options,
       const NodeName& name);
@@ -158,6 +164,7 @@ class Node : public std::enable_shared_from_this<Node> {
   std::shared_ptr<CallbackGroup> default_group_ = std::make_shared<CallbackGroup>();
   std::mutex executables_mutex_;
   std::vector<std::weak_ptr<Executable>> executables_;
+  std::vector<std::weak_ptr<PublisherBase>> publishers_;
 };
 
 }  // namespace rtgnav

@@ -30,7 +30,9 @@ class PublisherBase {
   PublisherBase& operator=(const PublisherBase&) = delete;
 
   const std::string& get_topic_name() const { return topic_name_; }
+  const std::string& get_type_name() const { return type_name_; }  // ROS name: "std_msgs/msg/String"
   const QoS& get_qos() const { return qos_; }
+  uint64_t published_count() const { return published_.load(); }
   const Gid& gid() const { return gid_; }
   // Subscriptions matched: other processes' (over DDS) plus this context's (intra-process).
   size_t get_subscription_count() const;
@@ -45,14 +47,17 @@ class PublisherBase {
 
  private:
   bool dds_write_needed() const;
+  void write_to_dds(const void* raw);
   struct WriterListener;
 
   std::shared_ptr<Context> context_;
   NodeName node_;
   std::string topic_name_;
+  std::string type_name_;
   QoS qos_;
   bool use_intra_process_;
   uint64_t intra_process_id_ = 0;
+  std::atomic<uint64_t> published_{0};
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::unique_ptr<WriterListener> listener_;
   Gid gid_{};

@@ -35,7 +35,7 @@ class SubscriptionBase : public Executable {
   void execute() override;
 
   const std::string& get_topic_name() const { return topic_name_; }
-  const std::string& get_type_name() const { return type_name_; }
+  const std::string& get_type_name() const { return ros_type_name_; }  // "std_msgs/msg/String"
   const QoS& get_qos() const { return qos_; }
   const Gid& gid() const { return gid_; }
   size_t get_publisher_count() const;
@@ -58,7 +58,8 @@ class SubscriptionBase : public Executable {
   std::shared_ptr<Context> context_;
   NodeName node_;
   std::string topic_name_;
-  std::string type_name_;
+  std::string type_name_;      // DDS name
+  std::string ros_type_name_;
   eprosima::fastdds::dds::Topic* topic_;
   QoS qos_;
   bool use_intra_process_;
