@@ -5,6 +5,7 @@
 
 #include "cdr_bytes.hpp"
 #include "rtgnav_msgs/msg/MissionStatusPubSubTypes.h"
+#include "rtgnav_msgs/msg/PowerForecastPubSubTypes.h"
 #include "rtgnav_msgs/msg/PowerSamplePubSubTypes.h"
 #include "rtgnav_msgs/msg/PowerStatusPubSubTypes.h"
 #include "rtgnav_msgs/msg/SplineTrajectoryPubSubTypes.h"
@@ -50,10 +51,17 @@ TEST(RtgnavMsgs, PowerStatus) {
   m.header(header("base_link"));
   m.state(rtgnav_msgs::msg::PowerStatus_Constants::STATE_LOW_BATTERY);
   m.available_w(200.0);
+  m.limit_w(200.0);
   m.consumed_w(150.0);
+  m.margin_w(50.0);
   m.base_w(100.0);
   m.motion_budget_w(100.0);
   m.peak_consumed_w(199.0);
+  m.planned_consumed_w(148.5);
+  m.planned_error_w(1.5);
+  m.over_limit(false);
+  m.hold_requested(true);
+  m.nominal_fallback(true);
   m.battery_soc(0.21);
   m.battery_reserve_soc(0.2);
   m.battery_energy_wh(105.0);
@@ -63,6 +71,16 @@ TEST(RtgnavMsgs, PowerStatus) {
   m.time_over_limit_s(0.25);
   m.violation_count(3);
   expect_round_trip<rtgnav_msgs::msg::PowerStatusPubSubType>(m);
+}
+
+TEST(RtgnavMsgs, PowerForecast) {
+  rtgnav_msgs::msg::PowerForecast m;
+  m.header(header("base_link"));
+  m.start_time().sec(3);
+  m.period_s(1.0);
+  m.available_w({200.0, 199.5, 0.0});
+  m.limit_w({210.0, 209.5, 10.0});
+  expect_round_trip<rtgnav_msgs::msg::PowerForecastPubSubType>(m);
 }
 
 TEST(RtgnavMsgs, SplineTrajectory) {

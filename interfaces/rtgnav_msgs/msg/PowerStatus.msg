@@ -8,11 +8,18 @@ uint8 STATE_STALE = 4           # no power sample for longer than the timeout
 std_msgs/Header header
 uint8 state                     # one of STATE_*
 
-float64 available_w             # P_avail now: the instantaneous cap [W]
+float64 available_w             # P_avail = P_RTG + P_solar now [W]
+float64 limit_w                 # the cap now: P_avail + the battery's discharge allowance [W]
 float64 consumed_w              # latest P_cons [W]
+float64 margin_w                # limit_w - consumed_w; negative while over the cap [W]
 float64 base_w                  # P_base [W]
-float64 motion_budget_w         # what motion may draw now: P_avail - P_base (+ battery discharge allowance) [W]
+float64 motion_budget_w         # what motion may draw now: limit_w - base_w [W]
 float64 peak_consumed_w         # highest P_cons since start [W]
+float64 planned_consumed_w      # P_cons the current trajectory planned for now; NaN without one [W]
+float64 planned_error_w         # consumed_w - planned_consumed_w; NaN without a plan [W]
+bool over_limit                 # consumed_w > limit_w now
+bool hold_requested             # battery at its reserve: the planner waits at zero velocity to recharge
+bool nominal_fallback           # no power sample for sample_timeout_s: the nominal cap is reported
 
 float64 battery_soc             # state of charge [0, 1]
 float64 battery_reserve_soc     # the reserve the energy constraint keeps [0, 1]

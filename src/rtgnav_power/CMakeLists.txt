@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.16)
+project(rtgnav_power CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(rtgnav_core REQUIRED)
+find_package(rtgnav_msgs REQUIRED)
+find_package(nav_msgs REQUIRED)
+
+# The model: pure C++ (Eigen, yaml-cpp), no DDS.
+add_library(rtgnav_power SHARED
+  src/battery.cpp
+  src/motion_power.cpp
+  src/power_budget.cpp
+  src/power_config.cpp
+  src/power_profile.cpp
+  src/power_sources.cpp
+  src/rover_parameters.cpp
+  src/smooth_penalty.cpp)
+add_library(rtgnav_power::rtgnav_power ALIAS rtgnav_power)
+target_include_directories(rtgnav_power PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
+target_link_libraries(rtgnav_power PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+
+# The power_budget component.
+add_library(rtgnav_power_components SHARED src/power_budget_component.cpp)
+target_link_libraries(rtgnav_power_components PUBLIC rtgnav_power rtgnav_core::rtgnav_core
+  rtgnav_msgs::rtgnav_msgs nav_msgs::nav_msgs)
+rtgnav_register_components(TARGET rtgnav_power_components CLASSES rtgnav_power::PowerBudgetComponent)
+rtgnav_add_component_executable(power_budget CLASS rtgnav_power::PowerBudgetComponent
+                                TARGET rtgnav_power_components)
+
+include(GNUInstallDirs)
+install(DIRECTORY include/ DESTINATION include)
+install(TARGETS rtgnav_power rtgnav_power_components EXPORT rtgnav_powerTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT rtgnav_powerTargets NAMESPACE rtgnav_power:: DESTINATION share/${PROJECT_NAME}/cmake)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/rtgnav_powerConfig.cmake"
+  "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3)\nfind_dependency(rtgnav_core)\n"
+  "find_dependency(rtgnav_msgs)\nfind_dependency(nav_msgs)\n"
+  "include(\"\${CMAKE_CURRENT_LIST_DIR}/rtgnav_powerTargets.cmake\")\n")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/rtgnav_powerConfig.cmake" DESTINATION share/${PROJECT_NAME}/cmake)
+install(FILES package.xml DESTINATION share/${PROJECT_NAME})
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(test)
+endif()

@@ -1,0 +1,72 @@
+// The rover's power books while it drives, without DDS: measured samples in, status out.
+// power_budget (the component) is a thin shell around this class.
+//
+// Each measured sample holds until the next (zero-order hold): the battery integrates
+// P_avail - P_cons over the interval, an episode over the cap starts when P_cons first
+// exceeds the limit and ends when it falls back. At the battery reserve a hold is
+// requested (the planner waits at zero velocity) until the state of charge is back at
+// reserve + resume_margin.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "rtgnav_power/battery.hpp"
+#include "rtgnav_power/power_config.hpp"
+
+namespace rtgnav::power {
+
+struct PowerBudgetOptions {
+  double reserve_warning_margin = 0.05;  // warn this far above the reserve [state of charge]
+  double resume_margin = 0.05;           // release the hold this far above the reserve
+  double sample_timeout_s = 1.0;         // no sample for longer: report the nominal cap
+};
+
+// What changed with a sample, for the component's once-per-episode warnings.
+struct PowerBudgetEvents {
+  bool over_limit_started = false;
+  bool over_limit_ended = false;
+  bool reserve_approached = false;  // state of charge fell to reserve + warning margin
+  bool hold_started = false;
+  bool hold_released = false;
+};
+
+struct PowerBudgetStatus {
+  double available_w = 0, limit_w = 0, consumed_w = 0, margin_w = 0, base_w = 0, motion_budget_w = 0;
+  double peak_consumed_w = 0;
+  std::optional<double> planned_consumed_w;
+  double battery_soc = 0, battery_energy_wh = 0;
+  double energy_consumed_wh = 0, energy_available_wh = 0;
+  double time_over_limit_s = 0;
+  unsigned violation_count = 0;
+  bool over_limit = false, hold_requested = false, stale = false;
+};
+
+class PowerBudget {
+ public:
+  PowerBudget(const PowerConfig& config, const PowerBudgetOptions& options = {});
+
+  PowerBudgetEvents add_sample(double time_s, double consumed_w, double available_w);
+  // The current trajectory's planned P_cons, sampled every period_s from start_time_s.
+  void set_planned_profile(double start_time_s, double period_s, std::vector<double> planned_w);
+  std::optional<double> planned_consumed_at(double time_s) const;
+
+  PowerBudgetStatus status(double now_s) const;
+  const Battery& battery() const { return battery_; }
+
+ private:
+  PowerConfig config_;
+  PowerBudgetOptions options_;
+  Battery battery_;
+  std::optional<double> last_time_s_;
+  double last_consumed_w_ = 0, last_available_w_ = 0;
+  double peak_consumed_w_ = 0;
+  double energy_consumed_wh_ = 0, energy_available_wh_ = 0;
+  double time_over_limit_s_ = 0;
+  unsigned violation_count_ = 0;
+  bool over_limit_ = false, hold_ = false, warned_reserve_ = false;
+  double plan_start_s_ = 0, plan_period_s_ = 0;
+  std::vector<double> planned_w_;
+};
+
+}  // namespace rtgnav::power

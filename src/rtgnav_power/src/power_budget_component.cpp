@@ -1,0 +1,170 @@
+// power_budget: keeps the rover's power books while it drives (rtgnav::power::PowerBudget
+// does the work). Subscribes /power/measured, /odom, /trajectory; publishes /power/status
+// at rate_hz and /power/forecast (available power over the coming horizon).
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "nav_msgs/msg/odometry.hpp"
+#include "rtgnav_core/component.hpp"
+#include "rtgnav_msgs/msg/power_forecast.hpp"
+#include "rtgnav_msgs/msg/power_sample.hpp"
+#include "rtgnav_msgs/msg/power_status.hpp"
+#include "rtgnav_msgs/msg/spline_trajectory.hpp"
+#include "rtgnav_power/power_budget.hpp"
+
+namespace rtgnav_power {
+
+using rtgnav::power::PowerBudget;
+using rtgnav::power::PowerBudgetOptions;
+using rtgnav::power::PowerConfig;
+
+class PowerBudgetComponent : public rtgnav::Node {
+ public:
+  explicit PowerBudgetComponent(const rtgnav::NodeOptions& options) : Node("power_budget", options) {
+    const std::string config_file = declare_parameter<std::string>("power_config_file", "");
+    config_ = config_file.empty() ? PowerConfig{} : rtgnav::power::load_power_config(config_file);
+    config_.validate();
+    PowerBudgetOptions budget_options;
+    budget_options.sample_timeout_s = declare_parameter<double>("sample_timeout_s", 1.0);
+    sample_timeout_s_ = budget_options.sample_timeout_s;
+    budget_options.reserve_warning_margin = declare_parameter<double>("reserve_warning_margin", 0.05);
+    budget_options.resume_margin = declare_parameter<double>("resume_margin", 0.05);
+    budget_ = std::make_unique<PowerBudget>(config_, budget_options);
+    const double rate_hz = declare_parameter<double>("rate_hz", 10.0, positive("rate_hz"));
+    forecast_horizon_s_ = declare_parameter<double>("forecast_horizon_s", 60.0);
+    forecast_period_s_ = declare_parameter<double>("forecast_period_s", 1.0, positive("forecast_period_s"));
+    start_time_ = now();
+
+    status_publisher_ = create_publisher<rtgnav_msgs::msg::PowerStatus>("/power/status", rtgnav::QoS(10));
+    forecast_publisher_ = create_publisher<rtgnav_msgs::msg::PowerForecast>("/power/forecast", rtgnav::QoS(1));
+    sample_subscription_ = create_subscription<rtgnav_msgs::msg::PowerSample>(
+        "/power/measured", rtgnav::SensorDataQoS(),
+        [this](const rtgnav_msgs::msg::PowerSample& sample) { on_sample(sample); });
+    odom_subscription_ = create_subscription<nav_msgs::msg::Odometry>(
+        "/odom", rtgnav::SensorDataQoS(), [this](const nav_msgs::msg::Odometry& odom) { on_odom(odom); });
+    trajectory_subscription_ = create_subscription<rtgnav_msgs::msg::SplineTrajectory>(
+        "/trajectory", rtgnav::TransientLocalQoS(1),
+        [this](const rtgnav_msgs::msg::SplineTrajectory& trajectory) {
+          budget_->set_planned_profile(rtgnav::Time(trajectory.start_time()).seconds(),
+                                       trajectory.power_sample_period_s(), trajectory.planned_power_w());
+        });
+    timer_ = create_timer(rtgnav::Duration::from_seconds(1.0 / rate_hz), [this] { publish(); });
+  }
+
+ private:
+  static rtgnav::ParameterDescriptor positive(const std::string& name) {
+    rtgnav::ParameterDescriptor descriptor;
+    descriptor.description = name + " must be > 0";
+    descriptor.floating_point_range = rtgnav::FloatingPointRange{1e-6, 1e6, 0.0};
+    return descriptor;
+  }
+
+  double mission_time_s() const { return (now() - start_time_).seconds(); }
+
+  void on_sample(const rtgnav_msgs::msg::PowerSample& sample) {
+    const double t = rtgnav::Time(sample.header().stamp()).seconds();
+    rtgnav::power::PowerBudgetEvents events;
+    try {
+      events = budget_->add_sample(t, sample.consumed_w(), sample.available_w());
+    } catch (const std::invalid_argument& error) {
+      RTGNAV_WARN(get_logger(), "ignoring power sample: %s", error.what());
+      return;
+    }
+    const auto status = budget_->status(t);
+    if (events.over_limit_started) {
+      RTGNAV_WARN(get_logger(), "consumption %.1f W exceeds the cap %.1f W (episode %u)", status.consumed_w,
+                  status.limit_w, status.violation_count);
+    }
+    if (events.reserve_approached) {
+      RTGNAV_WARN(get_logger(), "battery at %.1f %%, near its reserve of %.1f %%", 100 * status.battery_soc,
+                  100 * config_.battery.reserve);
+    }
+    if (events.hold_started) {
+      RTGNAV_WARN(get_logger(), "battery reserve reached (%.1f %%): requesting a hold to recharge",
+                  100 * status.battery_soc);
+    }
+    if (events.hold_released) RTGNAV_INFO(get_logger(), "battery recharged to %.1f %%: hold released", 100 * status.battery_soc);
+  }
+
+  void on_odom(const nav_msgs::msg::Odometry& odom) {
+    // The panels lie in the body x-y plane: their normal is body z, R(q) e_z.
+    const auto& q = odom.pose().pose().orientation();
+    panel_normal_ = Eigen::Vector3d(2 * (q.x() * q.z() + q.w() * q.y()), 2 * (q.y() * q.z() - q.w() * q.x()),
+                                    1 - 2 * (q.x() * q.x() + q.y() * q.y()));
+  }
+
+  void publish() {
+    const rtgnav::Time stamp = now();
+    const auto s = budget_->status(stamp.seconds());
+    if (s.stale && !reported_stale_) {
+      RTGNAV_WARN(get_logger(), "no power sample for %.1f s: reporting the nominal cap %.1f W",
+                  sample_timeout_s_, s.available_w);
+    }
+    reported_stale_ = s.stale;
+    rtgnav_msgs::msg::PowerStatus status;
+    status.header().stamp(stamp.to_msg());
+    status.header().frame_id("base_link");
+    namespace States = rtgnav_msgs::msg::PowerStatus_Constants;
+    status.state(s.stale ? States::STATE_STALE
+                 : s.hold_requested ? States::STATE_RECHARGING
+                 : s.over_limit ? States::STATE_OVER_LIMIT
+                 : s.battery_soc <= config_.battery.reserve ? States::STATE_LOW_BATTERY
+                                                            : States::STATE_NOMINAL);
+    status.available_w(s.available_w);
+    status.limit_w(s.limit_w);
+    status.consumed_w(s.consumed_w);
+    status.margin_w(s.margin_w);
+    status.base_w(s.base_w);
+    status.motion_budget_w(s.motion_budget_w);
+    status.peak_consumed_w(s.peak_consumed_w);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    status.planned_consumed_w(s.planned_consumed_w.value_or(nan));
+    status.planned_error_w(s.planned_consumed_w ? s.consumed_w - *s.planned_consumed_w : nan);
+    status.over_limit(s.over_limit);
+    status.hold_requested(s.hold_requested);
+    status.nominal_fallback(s.stale);
+    status.battery_soc(s.battery_soc);
+    status.battery_reserve_soc(config_.battery.reserve);
+    status.battery_energy_wh(s.battery_energy_wh);
+    status.battery_capacity_wh(config_.battery.capacity_wh);
+    status.energy_consumed_wh(s.energy_consumed_wh);
+    status.energy_available_wh(s.energy_available_wh);
+    status.time_over_limit_s(s.time_over_limit_s);
+    status.violation_count(s.violation_count);
+    status_publisher_->publish(status);
+    publish_forecast(stamp);
+  }
+
+  void publish_forecast(rtgnav::Time stamp) {
+    rtgnav_msgs::msg::PowerForecast forecast;
+    forecast.header().stamp(stamp.to_msg());
+    forecast.start_time(stamp.to_msg());
+    forecast.period_s(forecast_period_s_);
+    const double allowance = budget_->battery().discharge_allowance_w();
+    const double t0 = mission_time_s();
+    for (double dt = 0; dt <= forecast_horizon_s_ + 1e-9; dt += forecast_period_s_) {
+      const double available = config_.sources.available_w(t0 + dt, panel_normal_);
+      forecast.available_w().push_back(available);
+      forecast.limit_w().push_back(available + allowance);
+    }
+    forecast_publisher_->publish(forecast);
+  }
+
+  PowerConfig config_;
+  std::unique_ptr<PowerBudget> budget_;
+  double forecast_horizon_s_ = 60.0, forecast_period_s_ = 1.0, sample_timeout_s_ = 1.0;
+  rtgnav::Time start_time_;
+  Eigen::Vector3d panel_normal_ = Eigen::Vector3d::UnitZ();
+  bool reported_stale_ = false;
+  std::shared_ptr<rtgnav::Publisher<rtgnav_msgs::msg::PowerStatus>> status_publisher_;
+  std::shared_ptr<rtgnav::Publisher<rtgnav_msgs::msg::PowerForecast>> forecast_publisher_;
+  std::shared_ptr<rtgnav::Subscription<rtgnav_msgs::msg::PowerSample>> sample_subscription_;
+  std::shared_ptr<rtgnav::Subscription<nav_msgs::msg::Odometry>> odom_subscription_;
+  std::shared_ptr<rtgnav::Subscription<rtgnav_msgs::msg::SplineTrajectory>> trajectory_subscription_;
+  std::shared_ptr<rtgnav::Timer> timer_;
+};
+
+}  // namespace rtgnav_power
+
+RTGNAV_REGISTER_COMPONENT(rtgnav_power::PowerBudgetComponent)

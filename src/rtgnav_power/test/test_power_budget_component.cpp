@@ -1,0 +1,90 @@
+// power_budget in isolation: fake /power/measured input, its /power/status asserted.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "rtgnav_msgs/msg/power_forecast.hpp"
+#include "rtgnav_msgs/msg/power_sample.hpp"
+#include "rtgnav_msgs/msg/power_status.hpp"
+#include "rtgnav_testing/component_fixture.hpp"
+
+using namespace std::chrono_literals;
+using rtgnav_msgs::msg::PowerSample;
+using rtgnav_msgs::msg::PowerStatus;
+using rtgnav_testing::ComponentFixture;
+
+namespace {
+
+constexpr const char* kComponent = "rtgnav_power::PowerBudgetComponent";
+
+PowerSample sample(rtgnav::Time stamp, double consumed_w, double available_w) {
+  PowerSample s;
+  s.header().stamp(stamp.to_msg());
+  s.consumed_w(consumed_w);
+  s.available_w(available_w);
+  return s;
+}
+
+TEST(PowerBudgetComponent, CountsAnEpisodeOverTheCapAndKeepsTheBattery) {
+  ComponentFixture fixture(kComponent);
+  auto& status = fixture.record<PowerStatus>("/power/status");
+  // 150 W, then 230 W from 1.1 s to 2.0 s, then 150 W; a sample every 0.1 s until 3.0 s.
+  fixture.publish_every<PowerSample>("/power/measured", 100ms,
+                                     std::function<std::optional<PowerSample>(size_t)>([&](size_t i) {
+                                       if (i >= 30) return std::optional<PowerSample>();
+                                       const double consumed = (i >= 10 && i < 20) ? 230.0 : 150.0;
+                                       return std::optional<PowerSample>(sample(fixture.now(), consumed, 200.0));
+                                     }));
+  ASSERT_TRUE(status.wait_until([](const PowerStatus& s) { return s.over_limit(); }, 2s));
+  EXPECT_EQ(status.last()->state(), rtgnav_msgs::msg::PowerStatus_Constants::STATE_OVER_LIMIT);
+  EXPECT_LT(status.last()->margin_w(), 0.0);
+  // The last sample leaves at 3.0 s; the status of 3.1 s has taken it.
+  fixture.advance(rtgnav::Duration::from_seconds(3.15 - fixture.now().seconds()));
+  const PowerStatus& last = *status.last();
+  EXPECT_FALSE(last.over_limit());
+  EXPECT_EQ(last.violation_count(), 1u);
+  EXPECT_NEAR(last.time_over_limit_s(), 1.0, 1e-9);
+  EXPECT_DOUBLE_EQ(last.peak_consumed_w(), 230.0);
+  EXPECT_NEAR(last.battery_energy_wh(), 450.0 + (50.0 * 0.95 * 1.9 - 30.0) / 3600.0, 1e-9);
+  EXPECT_DOUBLE_EQ(last.limit_w(), 200.0);
+  EXPECT_DOUBLE_EQ(last.motion_budget_w(), 100.0);
+  EXPECT_TRUE(std::isnan(last.planned_consumed_w())) << "no trajectory yet";
+  EXPECT_FALSE(last.nominal_fallback());
+}
+
+TEST(PowerBudgetComponent, RequestsAHoldAtTheReserveAndFallsBackWhenSamplesStop) {
+  const std::string config_path = "/tmp/rtgnav_power_budget_test_" + std::to_string(getpid()) + ".yaml";
+  std::ofstream(config_path) << "power:\n  battery: {capacity_wh: 1.0, soc0: 0.21, reserve: 0.2}\n";
+  ComponentFixture fixture(kComponent, {.parameters = {{"power_config_file", config_path}}});
+  auto& status = fixture.record<PowerStatus>("/power/status");
+  fixture.publish_every<PowerSample>("/power/measured", 100ms,
+                                     std::function<std::optional<PowerSample>(size_t)>([&](size_t i) {
+                                       if (i >= 15) return std::optional<PowerSample>();  // then silence
+                                       return std::optional<PowerSample>(sample(fixture.now(), 236.0, 200.0));
+                                     }));
+  // 0.01 Wh above the reserve at 36 W lasts 1 s.
+  ASSERT_TRUE(status.wait_until([](const PowerStatus& s) { return s.hold_requested(); }, 2s));
+  EXPECT_EQ(status.last()->state(), rtgnav_msgs::msg::PowerStatus_Constants::STATE_RECHARGING);
+  EXPECT_NEAR(fixture.now().seconds(), 1.2, 0.11);
+  // Samples stop at 1.5 s; 1 s later the nominal cap stands in. (Before the first sample
+  // the status is nominal too, which is why the stamp is part of the predicate.)
+  ASSERT_TRUE(status.wait_until(
+      [](const PowerStatus& s) { return s.nominal_fallback() && rtgnav::Time(s.header().stamp()).seconds() > 1.5; },
+      3s));
+  EXPECT_NEAR(fixture.now().seconds(), 2.6, 0.11);
+  EXPECT_DOUBLE_EQ(status.last()->available_w(), 200.0);
+  EXPECT_EQ(status.last()->state(), rtgnav_msgs::msg::PowerStatus_Constants::STATE_STALE);
+  std::remove(config_path.c_str());
+}
+
+TEST(PowerBudgetComponent, PublishesAForecastOverItsHorizon) {
+  ComponentFixture fixture(kComponent, {.parameters = {{"forecast_horizon_s", 10.0}, {"forecast_period_s", 2.0}}});
+  auto& forecast = fixture.record<rtgnav_msgs::msg::PowerForecast>("/power/forecast", rtgnav::QoS(1));
+  ASSERT_TRUE(forecast.wait_for(1, 1s));
+  EXPECT_EQ(forecast.last()->available_w(), (std::vector<double>{200, 200, 200, 200, 200, 200}));
+  EXPECT_DOUBLE_EQ(forecast.last()->period_s(), 2.0);
+}
+
+}  // namespace
