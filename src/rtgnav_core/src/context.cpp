@@ -82,33 +82,28 @@ class ParticipantListener : public fdds::DomainParticipantListener {
   void on_subscriber_discovery(fdds::DomainParticipant*,
                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
     using Info = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
-    EndpointInfo endpoint;
-    endpoint.gid = to_gid(info.info.guid());
-    endpoint.is_publisher = false;
-    endpoint.topic_name = info.info.topicName().to_string();
-    endpoint.type_name = info.info.typeName().to_string();
-    endpoint.reliability = info.info.m_qos.m_reliability.kind == fdds::RELIABLE_RELIABILITY_QOS
-                               ? "reliable" : "best_effort";
-    endpoint.durability = info.info.m_qos.m_durability.kind == fdds::VOLATILE_DURABILITY_QOS
-                              ? "volatile" : "transient_local";
-    graph_.on_remote_endpoint(endpoint, info.status != Info::REMOVED_READER);
+    forward(info.info, /*is_publisher=*/false, info.status != Info::REMOVED_READER);
   }
   void on_publisher_discovery(fdds::DomainParticipant*,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
     using Info = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
-    EndpointInfo endpoint;
-    endpoint.gid = to_gid(info.info.guid());
-    endpoint.is_publisher = true;
-    endpoint.topic_name = info.info.topicName().to_string();
-    endpoint.type_name = info.info.typeName().to_string();
-    endpoint.reliability = info.info.m_qos.m_reliability.kind == fdds::RELIABLE_RELIABILITY_QOS
-                               ? "reliable" : "best_effort";
-    endpoint.durability = info.info.m_qos.m_durability.kind == fdds::VOLATILE_DURABILITY_QOS
-                              ? "volatile" : "transient_local";
-    graph_.on_remote_endpoint(endpoint, info.status != Info::REMOVED_WRITER);
+    forward(info.info, /*is_publisher=*/true, info.status != Info::REMOVED_WRITER);
   }
 
  private:
+  // ReaderProxyData and WriterProxyData share these accessors.
+  template <typename ProxyData>
+  void forward(const ProxyData& data, bool is_publisher, bool present) {
+    EndpointInfo endpoint;
+    endpoint.gid = to_gid(data.guid());
+    endpoint.is_publisher = is_publisher;
+    endpoint.topic_name = data.topicName().to_string();
+    endpoint.type_name = data.typeName().to_string();
+    endpoint.reliability = data.m_qos.m_reliability.kind == fdds::RELIABLE_RELIABILITY_QOS ? "reliable" : "best_effort";
+    endpoint.durability = data.m_qos.m_durability.kind == fdds::VOLATILE_DURABILITY_QOS ? "volatile" : "transient_local";
+    graph_.on_remote_endpoint(endpoint, present);
+  }
+
   GraphCache& graph_;
 };
 

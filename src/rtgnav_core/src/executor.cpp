@@ -158,7 +158,7 @@ bool Executor::spin_until(const std::function<bool()>& done, Duration timeout) {
   return true;
 }
 
-void SingleThreadedExecutor::spin() {
+void Executor::run_until_stopped() {
   while (!should_stop()) {
     const uint64_t seen = wake_count();
     if (auto executable = take_ready()) {
@@ -169,21 +169,14 @@ void SingleThreadedExecutor::spin() {
   }
 }
 
+void SingleThreadedExecutor::spin() { run_until_stopped(); }
+
 MultiThreadedExecutor::MultiThreadedExecutor(size_t thread_count)
     : thread_count_(thread_count != 0 ? thread_count
                                       : std::max<size_t>(2, std::thread::hardware_concurrency())) {}
 
 void MultiThreadedExecutor::spin() {
-  auto worker = [this] {
-    while (!should_stop()) {
-      const uint64_t seen = wake_count();
-      if (auto executable = take_ready()) {
-        run(executable);
-      } else {
-        wait_for_work(seen, std::nullopt);
-      }
-    }
-  };
+  auto worker = [this] { run_until_stopped(); };
   std::vector<std::thread> threads;
   for (size_t i = 1; i < thread_count_; ++i) threads.emplace_back(worker);
   worker();

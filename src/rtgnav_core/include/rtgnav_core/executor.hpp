@@ -43,6 +43,8 @@ class Executor {
 
  protected:
   std::shared_ptr<Executable> take_ready();
+  // Runs ready work, sleeping when there is none, until cancel() or shutdown (one thread).
+  void run_until_stopped();
   void run(const std::shared_ptr<Executable>& executable);
   uint64_t wake_count();
   // Sleeps until a wake-up after `seen` (see wake_count()), a wall-clock timer deadline,

@@ -1,0 +1,260 @@
+// terrain_sim: drives a differential-drive rover over generated (or loaded) lunar terrain.
+// Follows /cmd_vel; publishes /odom (3D pose), /power/measured (rtgnav_power's model of
+// the actual motion on the true terrain, with mismatch and noise), /points (a ray-cast
+// LiDAR) and — as the clock source of a split graph — /clock at a real-time factor.
+// Parameter names follow the scenario schema: terrain.*, mission.start.*, sim.*.
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "geometry_msgs/msg/twist.hpp"
+#include "nav_msgs/msg/odometry.hpp"
+#include "rosgraph_msgs/msg/clock.hpp"
+#include "rtgnav_core/component.hpp"
+#include "rtgnav_msgs/msg/power_sample.hpp"
+#include "rtgnav_power/power_config.hpp"
+#include "rtgnav_sim/lidar.hpp"
+#include "rtgnav_sim/power_sensor.hpp"
+#include "rtgnav_sim/rover_kinematics.hpp"
+#include "rtgnav_terrain/heightmap_io.hpp"
+#include "rtgnav_terrain/lunar_terrain.hpp"
+#include "sensor_msgs/msg/point_cloud2.hpp"
+
+namespace rtgnav_sim {
+
+using namespace rtgnav;
+
+class TerrainSimComponent : public Node {
+ public:
+  explicit TerrainSimComponent(const NodeOptions& options) : Node("terrain_sim", options) {
+    const std::string power_file = declare_parameter<std::string>("power_config_file", "");
+    power_ = power_file.empty() ? power::PowerConfig{} : power::load_power_config(power_file);
+    const double start_x = declare_parameter<double>("mission.start.x_m", 5.0);
+    const double start_y = declare_parameter<double>("mission.start.y_m", 5.0);
+    const double start_yaw = declare_parameter<double>("mission.start.yaw_rad", 0.0);
+    const double goal_x = declare_parameter<double>("mission.goal.x_m", 50.0);
+    const double goal_y = declare_parameter<double>("mission.goal.y_m", 45.0);
+    make_terrain({{start_x, start_y}, {goal_x, goal_y}});
+    mapper_ = std::make_unique<terrain::SurfaceMapper>(
+        terrain_.grid, terrain::FootprintSampling{power_.rover.footprint_length_m, power_.rover.footprint_width_m, 5, 7});
+    check_start(start_x, start_y, start_yaw);
+
+    sim::KinematicsLimits limits;
+    limits.v_max_m_s = power_.rover.limits.v_max_m_s;
+    limits.omega_max_rad_s = power_.rover.limits.omega_max_rad_s;
+    limits.a_max_m_s2 = power_.rover.limits.a_lon_max_m_s2;
+    limits.omegadot_max_rad_s2 = declare_parameter<double>("sim.omegadot_max_rad_s2", 1.0);
+    limits.command_timeout_s = declare_parameter<double>("sim.command_timeout_s", 0.5);
+    limits.slip_per_radian = declare_parameter<double>("sim.slip_per_radian", 0.0);
+    rover_ = std::make_unique<sim::RoverKinematics>(*mapper_, limits, start_x, start_y, start_yaw);
+
+    sim::PowerSensorParameters sensor;
+    sensor.resistance_mismatch_pct = declare_parameter<double>("sim.mismatch.resistance_pct", 10.0);
+    sensor.patch_size_m = declare_parameter<double>("sim.mismatch.patch_size_m", 5.0);
+    sensor.noise_w = declare_parameter<double>("sim.noise.power_w", 0.0);
+    sensor.seed = seed_;
+    power_sensor_ = std::make_unique<sim::PowerSensor>(power_.rover, power_.sources, power_.options, sensor);
+    odom_noise_m_ = declare_parameter<double>("sim.noise.odom_m", 0.0);
+    noise_rng_.seed(seed_ + 1);
+
+    sim::LidarParameters lidar;
+    lidar.channels = static_cast<int>(declare_parameter<int64_t>("sim.lidar.channels", 32));
+    lidar.horizontal_samples = static_cast<int>(declare_parameter<int64_t>("sim.lidar.horizontal_samples", 1024));
+    const auto fov = declare_parameter<std::vector<double>>("sim.lidar.vertical_fov_deg", {-25.0, 15.0});
+    if (fov.size() != 2) throw std::invalid_argument("sim.lidar.vertical_fov_deg: needs [min, max]");
+    lidar.vertical_fov_min_deg = fov[0];
+    lidar.vertical_fov_max_deg = fov[1];
+    lidar.range_m = declare_parameter<double>("sim.lidar.range_m", 20.0);
+    lidar.rate_hz = declare_parameter<double>("sim.lidar.rate_hz", 10.0);
+    lidar.mount_height_m = declare_parameter<double>("sim.lidar.mount_height_m", 1.0);
+    lidar.noise_m = declare_parameter<double>("sim.lidar.noise_m", 0.0);
+    lidar_ = std::make_unique<sim::Lidar>(terrain_.grid, lidar);
+    lidar_mount_height_m_ = lidar.mount_height_m;
+
+    start_time_ = now();
+    odom_publisher_ = create_publisher<nav_msgs::msg::Odometry>("/odom", QoS(10));
+    power_publisher_ = create_publisher<rtgnav_msgs::msg::PowerSample>("/power/measured", QoS(10));
+    points_publisher_ = create_publisher<sensor_msgs::msg::PointCloud2>("/points", QoS(5));
+    cmd_subscription_ = create_subscription<geometry_msgs::msg::Twist>(
+        "/cmd_vel", QoS(10), [this](const geometry_msgs::msg::Twist& twist) {
+          rover_->command(twist.linear().x(), twist.angular().z(), seconds_since_start());
+        });
+    const double rate_hz = declare_parameter<double>("sim.rate_hz", 50.0);
+    step_timer_ = create_timer(Duration::from_seconds(1.0 / rate_hz), [this] { step(); });
+    if (lidar.rate_hz > 0) lidar_timer_ = create_timer(Duration::from_seconds(1.0 / lidar.rate_hz), [this] { scan(); });
+    if (declare_parameter<bool>("sim.publish_clock", false)) start_clock();
+    RTGNAV_INFO(get_logger(), "terrain %zu x %zu nodes at %.2f m, %zu craters, %zu rocks; rover at (%.2f, %.2f)",
+                terrain_.grid.cols(), terrain_.grid.rows(), terrain_.grid.resolution_m(), terrain_.craters.size(),
+                terrain_.rocks.size(), start_x, start_y);
+  }
+
+  const terrain::LunarTerrain& terrain() const { return terrain_; }
+
+ private:
+  void make_terrain(const std::vector<Eigen::Vector2d>& keep_clear) {
+    terrain::LunarTerrainParameters p;
+    const auto size = declare_parameter<std::vector<double>>("terrain.size_m", {60.0, 60.0});
+    const auto origin = declare_parameter<std::vector<double>>("terrain.origin_m", {0.0, 0.0});
+    if (size.size() != 2) throw std::invalid_argument("terrain.size_m: needs [x, y]");
+    if (origin.size() != 2) throw std::invalid_argument("terrain.origin_m: needs [x, y]");
+    p.size_m = {size[0], size[1]};
+    p.origin_m = {origin[0], origin[1]};
+    p.resolution_m = declare_parameter<double>("terrain.resolution_m", 0.1);
+    if (!(p.resolution_m > 0)) {
+      throw std::invalid_argument("terrain.resolution_m = " + std::to_string(p.resolution_m) + ": must be > 0");
+    }
+    seed_ = static_cast<uint64_t>(declare_parameter<int64_t>("scenario.seed", 1));
+    p.seed = seed_;
+    auto range = [this](const std::string& name, terrain::Range fallback) {
+      const auto v = declare_parameter<std::vector<double>>(name, {fallback.min, fallback.max});
+      if (v.size() != 2) throw std::invalid_argument(name + ": needs [min, max]");
+      return terrain::Range{v[0], v[1]};
+    };
+    p.hills.count = static_cast<int>(declare_parameter<int64_t>("terrain.hills.count", p.hills.count));
+    p.hills.height_m = range("terrain.hills.height_m", p.hills.height_m);
+    p.hills.radius_m = range("terrain.hills.radius_m", p.hills.radius_m);
+    p.craters.count = static_cast<int>(declare_parameter<int64_t>("terrain.craters.count", p.craters.count));
+    p.craters.diameter_m = range("terrain.craters.diameter_m", p.craters.diameter_m);
+    p.craters.depth_to_diameter = declare_parameter<double>("terrain.craters.depth_to_diameter", p.craters.depth_to_diameter);
+    p.craters.rim_height_to_diameter =
+        declare_parameter<double>("terrain.craters.rim_height_to_diameter", p.craters.rim_height_to_diameter);
+    p.rocks.count = static_cast<int>(declare_parameter<int64_t>("terrain.rocks.count", p.rocks.count));
+    p.rocks.diameter_m = range("terrain.rocks.diameter_m", p.rocks.diameter_m);
+    p.roughness.amplitude_m = declare_parameter<double>("terrain.roughness.amplitude_m", p.roughness.amplitude_m);
+    p.roughness.wavelength_m = declare_parameter<double>("terrain.roughness.wavelength_m", p.roughness.wavelength_m);
+    for (const auto& point : keep_clear) p.keep_clear.emplace_back(point, 3.0);  // start and goal stay drivable
+
+    const std::string heightmap = declare_parameter<std::string>("terrain.heightmap.file", "");
+    if (!heightmap.empty()) {
+      terrain::HeightmapScale scale;
+      scale.height_scale_m = declare_parameter<double>("terrain.heightmap.height_scale_m", 10.0);
+      scale.offset_m = declare_parameter<double>("terrain.heightmap.offset_m", 0.0);
+      terrain_.grid = terrain::load_heightmap(heightmap, p.origin_m, p.resolution_m, scale);
+    } else {
+      terrain_ = terrain::generate_lunar_terrain(p);
+    }
+  }
+
+  void check_start(double x, double y, double yaw) {
+    if (!terrain_.grid.contains(x, y)) {
+      throw std::invalid_argument("mission.start (" + std::to_string(x) + ", " + std::to_string(y) +
+                                  ") is off the terrain map");
+    }
+    const auto risk = mapper_->risk(x, y, yaw);
+    if (risk.step_m > power_.rover.limits.step_max_m) {
+      throw std::invalid_argument("mission.start (" + std::to_string(x) + ", " + std::to_string(y) +
+                                  ") is on a boulder or step: " + std::to_string(risk.step_m) +
+                                  " m under the footprint > rover.limits.step_max_m");
+    }
+  }
+
+  double seconds_since_start() const { return (now() - start_time_).seconds(); }
+
+  void step() {
+    const double t = seconds_since_start();
+    rover_->step_to(t);
+    const auto& s = rover_->state();
+    const Eigen::Vector3d panel_normal = s.surface.normal;
+    const auto reading =
+        power_sensor_->read(rover_->motion_state(), s.x_m, s.y_m, t, panel_normal, /*shadowed=*/false);
+    const Time stamp = now();
+
+    nav_msgs::msg::Odometry odom;
+    odom.header().stamp(stamp.to_msg());
+    odom.header().frame_id("map");
+    odom.child_frame_id("base_link");
+    const Eigen::Vector3d position = rover_->position();
+    std::normal_distribution<double> noise(0.0, std::max(odom_noise_m_, 0.0));
+    const double nx = odom_noise_m_ > 0 ? noise(noise_rng_) : 0, ny = odom_noise_m_ > 0 ? noise(noise_rng_) : 0;
+    odom.pose().pose().position().x(position.x() + nx);
+    odom.pose().pose().position().y(position.y() + ny);
+    odom.pose().pose().position().z(position.z());
+    const Eigen::Quaterniond& q = s.surface.orientation;
+    odom.pose().pose().orientation().x(q.x());
+    odom.pose().pose().orientation().y(q.y());
+    odom.pose().pose().orientation().z(q.z());
+    odom.pose().pose().orientation().w(q.w());
+    odom.twist().twist().linear().x(s.v_body_m_s);
+    odom.twist().twist().angular().z(s.omega_body_rad_s);
+    odom_publisher_->publish(odom);
+
+    rtgnav_msgs::msg::PowerSample sample;
+    sample.header().stamp(stamp.to_msg());
+    sample.header().frame_id("base_link");
+    sample.consumed_w(reading.measured_consumed_w);
+    sample.base_w(power_.rover.base_load.total_w());
+    sample.motion_w(reading.true_power.motion.value_w);
+    sample.linear_w(reading.true_power.linear.value_w);
+    sample.rotational_w(reading.true_power.rotational.value_w);
+    sample.resistance_w(reading.true_power.resistance.value_w);
+    sample.available_w(reading.available_w);
+    sample.rtg_w(reading.rtg_w);
+    sample.solar_w(reading.solar_w);
+    power_publisher_->publish(sample);
+  }
+
+  void scan() {
+    const auto& s = rover_->state();
+    const Eigen::Vector3d sensor = rover_->position() + lidar_mount_height_m_ * s.surface.normal;
+    const auto points = lidar_->scan(sensor, s.surface.orientation, &noise_rng_);
+    auto cloud = std::make_unique<sensor_msgs::msg::PointCloud2>();
+    cloud->header().stamp(now().to_msg());
+    cloud->header().frame_id("lidar");
+    cloud->height(1);
+    cloud->width(static_cast<uint32_t>(points.size()));
+    const char* names[] = {"x", "y", "z", "intensity"};
+    for (uint32_t i = 0; i < 4; ++i) {
+      sensor_msgs::msg::PointField field;
+      field.name(names[i]);
+      field.offset(4 * i);
+      field.datatype(sensor_msgs::msg::PointField_Constants::FLOAT32);
+      field.count(1);
+      cloud->fields().push_back(field);
+    }
+    cloud->is_bigendian(false);
+    cloud->point_step(sizeof(sim::LidarPoint));
+    cloud->row_step(static_cast<uint32_t>(sizeof(sim::LidarPoint) * points.size()));
+    const auto* bytes = reinterpret_cast<const uint8_t*>(points.data());
+    cloud->data().assign(bytes, bytes + cloud->row_step());
+    cloud->is_dense(true);
+    points_publisher_->publish(std::move(cloud));
+  }
+
+  // As the clock source of a split graph: simulated time = real_time_factor x wall time.
+  void start_clock() {
+    const double factor = declare_parameter<double>("sim.real_time_factor", 1.0);
+    if (!(factor > 0)) throw std::invalid_argument("sim.real_time_factor must be > 0 when sim.publish_clock is set");
+    clock_publisher_ = create_publisher<rosgraph_msgs::msg::Clock>("/clock", QoS(1));
+    const auto wall_start = std::chrono::steady_clock::now();
+    const Time sim_start = get_context()->time_source()->now();
+    clock_timer_ = create_wall_timer(std::chrono::milliseconds(10), [this, factor, wall_start, sim_start] {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      const Time sim_now = sim_start + Duration::from_seconds(factor * wall);
+      get_context()->time_source()->set(sim_now);  // this process follows its own clock
+      rosgraph_msgs::msg::Clock clock;
+      clock.clock(sim_now.to_msg());
+      clock_publisher_->publish(clock);
+    });
+  }
+
+  power::PowerConfig power_;
+  terrain::LunarTerrain terrain_;
+  uint64_t seed_ = 1;
+  std::unique_ptr<terrain::SurfaceMapper> mapper_;
+  std::unique_ptr<sim::RoverKinematics> rover_;
+  std::unique_ptr<sim::PowerSensor> power_sensor_;
+  std::unique_ptr<sim::Lidar> lidar_;
+  double lidar_mount_height_m_ = 1.0, odom_noise_m_ = 0.0;
+  std::mt19937_64 noise_rng_;
+  Time start_time_;
+  std::shared_ptr<Publisher<nav_msgs::msg::Odometry>> odom_publisher_;
+  std::shared_ptr<Publisher<rtgnav_msgs::msg::PowerSample>> power_publisher_;
+  std::shared_ptr<Publisher<sensor_msgs::msg::PointCloud2>> points_publisher_;
+  std::shared_ptr<Publisher<rosgraph_msgs::msg::Clock>> clock_publisher_;
+  std::shared_ptr<Subscription<geometry_msgs::msg::Twist>> cmd_subscription_;
+  std::shared_ptr<Timer> step_timer_, lidar_timer_, clock_timer_;
+};
+
+}  // namespace rtgnav_sim
+
+RTGNAV_REGISTER_COMPONENT(rtgnav_sim::TerrainSimComponent)

@@ -1,0 +1,158 @@
+// The simulator's models without DDS: kinematics, LiDAR, power sensor.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "rtgnav_sim/lidar.hpp"
+#include "rtgnav_sim/power_sensor.hpp"
+#include "rtgnav_sim/rover_kinematics.hpp"
+
+using namespace rtgnav;
+
+namespace {
+
+terrain::TerrainGrid grid_from(const std::function<double(double, double)>& height, double size = 40.0,
+                               double resolution = 0.1) {
+  terrain::TerrainGrid grid = terrain::TerrainGrid::covering({0, 0}, {size, size}, resolution);
+  for (size_t row = 0; row < grid.rows(); ++row) {
+    for (size_t col = 0; col < grid.cols(); ++col) {
+      const Eigen::Vector2d p = grid.node_position(col, row);
+      grid.height_at_node(col, row) = static_cast<float>(height(p.x(), p.y()));
+    }
+  }
+  return grid;
+}
+
+TEST(Kinematics, ConstantCommandOnFlatGroundTracesACircle) {
+  const auto grid = grid_from([](double, double) { return 0.0; });
+  const terrain::SurfaceMapper mapper(grid);
+  sim::KinematicsLimits limits;
+  limits.a_max_m_s2 = 100;  // no ramp: the circle from the first instant
+  limits.omegadot_max_rad_s2 = 100;
+  sim::RoverKinematics rover(mapper, limits, 20.0, 15.0, 0.0);
+  const double v = 0.5, omega = 0.25, radius = v / omega;  // 2 m
+  const double dt = 0.02;
+  double t = 0;
+  rover.command(v, omega, t);
+  rover.step_to(t += dt);  // reach the commanded speeds
+  const Eigen::Vector2d centre(rover.state().x_m - radius * std::sin(rover.state().psi_rad),
+                               rover.state().y_m + radius * std::cos(rover.state().psi_rad));
+  for (int i = 0; i < 1000; ++i) {
+    rover.command(v, omega, t);
+    rover.step_to(t += dt);
+    const Eigen::Vector2d p(rover.state().x_m, rover.state().y_m);
+    ASSERT_NEAR((p - centre).norm(), radius, 1e-9) << "step " << i;
+  }
+  EXPECT_NEAR(rover.state().omega_projected_rad_s, omega, 1e-12);
+}
+
+TEST(Kinematics, ClimbingAtBodySpeedMovesAtItsProjection) {
+  const double slope = std::tan(15 * M_PI / 180);
+  const auto grid = grid_from([&](double x, double) { return slope * x; });
+  const terrain::SurfaceMapper mapper(grid);
+  sim::KinematicsLimits limits;
+  limits.a_max_m_s2 = 100;
+  sim::RoverKinematics rover(mapper, limits, 10.0, 20.0, 0.0);
+  double t = 0;
+  for (int i = 0; i < 100; ++i) {
+    rover.command(0.8, 0.0, t);
+    rover.step_to(t += 0.05);
+  }
+  EXPECT_NEAR(rover.state().surface.pitch_rad, 15 * M_PI / 180, 1e-6);
+  EXPECT_NEAR(rover.state().v_projected_m_s, 0.8 * std::cos(15 * M_PI / 180), 1e-6);
+  EXPECT_NEAR(rover.position().z(), slope * rover.state().x_m, 1e-4) << "on the surface";
+  const auto motion = rover.motion_state();
+  EXPECT_NEAR(motion.phi_rad, 15 * M_PI / 180, 1e-6);
+  EXPECT_NEAR(power::motion_power(power::RoverParameters{}, motion).body_speed_m_s, 0.8, 1e-6);
+}
+
+TEST(Kinematics, DeadmanBrakesWithoutCommands) {
+  const auto grid = grid_from([](double, double) { return 0.0; });
+  const terrain::SurfaceMapper mapper(grid);
+  sim::KinematicsLimits limits;  // a_max 0.5 m/s^2, timeout 0.5 s
+  sim::RoverKinematics rover(mapper, limits, 20.0, 20.0, 0.0);
+  double t = 0;
+  for (; t < 3.0; t += 0.02) {
+    rover.command(1.0, 0.0, t);
+    rover.step_to(t + 0.02);
+  }
+  EXPECT_NEAR(rover.state().v_body_m_s, 1.0, 1e-9);
+  const double last_command = t;
+  for (; t < last_command + 0.4 - 1e-9; t += 0.02) rover.step_to(t + 0.02);
+  EXPECT_NEAR(rover.state().v_body_m_s, 1.0, 1e-9) << "still within the timeout";
+  for (; t < last_command + 3.0; t += 0.02) rover.step_to(t + 0.02);
+  EXPECT_TRUE(rover.command_timed_out());
+  EXPECT_DOUBLE_EQ(rover.state().v_body_m_s, 0.0);  // 1 m/s at 0.5 m/s^2: stopped 2 s later
+}
+
+TEST(Lidar, ReturnsLieOnAFlatPlaneAndCountMatchesTheBeams) {
+  const double ground = 2.0;
+  const auto grid = grid_from([&](double, double) { return ground; }, 60.0, 0.2);
+  sim::LidarParameters parameters;
+  parameters.channels = 16;
+  parameters.horizontal_samples = 360;
+  parameters.vertical_fov_min_deg = -30;
+  parameters.vertical_fov_max_deg = 10;
+  parameters.range_m = 20;
+  const sim::Lidar lidar(grid, parameters);
+  const Eigen::Vector3d sensor(30.0, 30.0, ground + 1.0);
+  const auto points = lidar.scan(sensor, Eigen::Quaterniond::Identity());
+  // A beam at elevation e < 0 meets the plane 1 m below at range 1/sin(-e); those within
+  // 20 m are the channels at or below asin(-1/20) = -2.87 deg.
+  int hitting_channels = 0;
+  for (int c = 0; c < 16; ++c) {
+    const double e = (-30 + c * 40.0 / 15) * M_PI / 180;
+    if (e < 0 && 1.0 / std::sin(-e) <= 20) ++hitting_channels;
+  }
+  EXPECT_EQ(points.size(), size_t(hitting_channels * 360));
+  for (const auto& p : points) {
+    ASSERT_NEAR(p.z, -1.0, 1e-3);  // on the plane, in the sensor frame
+    ASSERT_GE(p.intensity, 0.0f);
+  }
+}
+
+TEST(Lidar, HitsASlopedWallAtItsExactDistance) {
+  // A ramp rising 45 deg from x = 25: the horizontal beam from (20, 20, 1) meets it at x = 26.
+  const auto grid = grid_from([](double x, double) { return std::max(0.0, x - 25.0); }, 40.0, 0.1);
+  sim::LidarParameters parameters;
+  parameters.channels = 1;
+  parameters.horizontal_samples = 1;
+  parameters.vertical_fov_min_deg = parameters.vertical_fov_max_deg = 0;
+  const sim::Lidar lidar(grid, parameters);
+  EXPECT_NEAR(lidar.cast({20, 20, 1}, {1, 0, 0}), 6.0, 1e-3);
+  EXPECT_LT(lidar.cast({20, 20, 1}, {-1, 0, 0}), 0.0) << "nothing behind within range";
+}
+
+TEST(PowerSensor, WithoutMismatchAndNoiseItIsTheModelExactly) {
+  power::RoverParameters rover;
+  power::PowerSources sources;
+  sim::PowerSensor sensor(rover, sources, {}, {});
+  power::MotionState climb;
+  climb.xdot_m_s = 0.5;
+  climb.phi_rad = 0.2;
+  climb.xi_rad = 0.2;
+  const auto reading = sensor.read(climb, 3.0, 4.0, 10.0, Eigen::Vector3d::UnitZ(), false);
+  EXPECT_EQ(reading.measured_consumed_w, power::motion_power(rover, climb).consumed.value_w);
+  EXPECT_EQ(reading.available_w, 200.0);
+}
+
+TEST(PowerSensor, MismatchVariesByPatchWithinItsBoundAndRepeats) {
+  power::RoverParameters rover;
+  sim::PowerSensorParameters parameters;
+  parameters.resistance_mismatch_pct = 10.0;
+  sim::PowerSensor sensor(rover, {}, {}, parameters), again(rover, {}, {}, parameters);
+  double lowest = 2, highest = 0;
+  for (int i = 0; i < 100; ++i) {
+    const double scale = sensor.resistance_scale_at(2.5 + 5 * i, 1.0);
+    EXPECT_EQ(scale, again.resistance_scale_at(2.5 + 5 * i, 1.0));
+    EXPECT_EQ(scale, sensor.resistance_scale_at(0.1 + 5 * i, 4.9)) << "constant within a patch";
+    lowest = std::min(lowest, scale);
+    highest = std::max(highest, scale);
+  }
+  EXPECT_GE(lowest, 0.9);
+  EXPECT_LE(highest, 1.1);
+  EXPECT_GT(highest - lowest, 0.1) << "patches differ";
+}
+
+}  // namespace

@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.16)
+project(rtgnav_terrain CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(PNG REQUIRED)
+
+add_library(rtgnav_terrain SHARED
+  src/heightmap_io.cpp
+  src/lunar_terrain.cpp
+  src/surface_pose.cpp
+  src/terrain_grid.cpp)
+add_library(rtgnav_terrain::rtgnav_terrain ALIAS rtgnav_terrain)
+target_include_directories(rtgnav_terrain PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
+target_link_libraries(rtgnav_terrain PUBLIC Eigen3::Eigen PRIVATE PNG::PNG)
+
+include(GNUInstallDirs)
+install(DIRECTORY include/ DESTINATION include)
+install(TARGETS rtgnav_terrain EXPORT rtgnav_terrainTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT rtgnav_terrainTargets NAMESPACE rtgnav_terrain:: DESTINATION share/${PROJECT_NAME}/cmake)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/rtgnav_terrainConfig.cmake"
+  "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3)\n"
+  "include(\"\${CMAKE_CURRENT_LIST_DIR}/rtgnav_terrainTargets.cmake\")\n")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/rtgnav_terrainConfig.cmake" DESTINATION share/${PROJECT_NAME}/cmake)
+install(FILES package.xml DESTINATION share/${PROJECT_NAME})
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(test_terrain test/test_surface_pose.cpp test/test_lunar_terrain.cpp test/test_heightmap_io.cpp)
+  target_link_libraries(test_terrain PRIVATE rtgnav_terrain PNG::PNG GTest::gtest_main)  # tests write PNGs by hand
+  gtest_discover_tests(test_terrain DISCOVERY_MODE PRE_TEST)
+endif()
