@@ -10,3 +10,5 @@ RTGNAV_COLCON=(/usr/bin/python3 /usr/bin/colcon)
 # Two cores: at most two compile jobs at a time, across all packages colcon builds at once.
 export MAKEFLAGS="-j2 -l2"
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+# Paths relative to the checkout: a fresh clone elsewhere reuses the same cache entries.
+export CCACHE_BASEDIR="$rtgnav_root"

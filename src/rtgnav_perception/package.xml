@@ -1,0 +1,25 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>rtgnav_perception</name>
+  <version>0.1.0</version>
+  <description>PointCloud2 -> PCL filters -> OctoMap -> elevation and traversability layers (library and the terrain_perception component).</description>
+  <maintainer email="dev@rtgnav.invalid">rtgnav developers</maintainer>
+  <license>Apache-2.0</license>
+
+  <buildtool_depend>cmake</buildtool_depend>
+  <depend>rtgnav_terrain</depend>
+  <depend>libpcl-dev</depend>
+  <depend>liboctomap-dev</depend>
+  <depend>rtgnav_core</depend>
+  <depend>rtgnav_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <test_depend>libgtest-dev</test_depend>
+  <test_depend>rtgnav_sim</test_depend>
+  <test_depend>rtgnav_testing</test_depend>
+
+  <export>
+    <build_type>cmake</build_type>
+  </export>
+</package>

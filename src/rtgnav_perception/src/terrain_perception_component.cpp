@@ -1,0 +1,178 @@
+// terrain_perception: /points + /odom -> OctoMap -> /terrain/map (rtgnav_msgs/TerrainMap)
+// and /terrain/traversability (nav_msgs/OccupancyGrid: 0-100 cost, -1 unknown), both
+// transient local. rtgnav::perception::TerrainPerception does the work.
+#include <cmath>
+#include <memory>
+
+#include "nav_msgs/msg/occupancy_grid.hpp"
+#include "nav_msgs/msg/odometry.hpp"
+#include "rtgnav_core/component.hpp"
+#include "rtgnav_msgs/msg/terrain_map.hpp"
+#include "rtgnav_perception/pose_history.hpp"
+#include "rtgnav_perception/terrain_perception.hpp"
+#include "rtgnav_terrain/heightmap_io.hpp"
+#include "sensor_msgs/msg/point_cloud2.hpp"
+
+namespace rtgnav_perception {
+
+using namespace rtgnav;
+using perception::PerceptionConfig;
+
+class TerrainPerceptionComponent : public Node {
+ public:
+  explicit TerrainPerceptionComponent(const NodeOptions& options) : Node("terrain_perception", options) {
+    PerceptionConfig config;
+    config.octree_resolution_m = declare_parameter<double>("octree_resolution_m", 0.2);
+    config.max_insert_range_m = declare_parameter<double>("max_insert_range_m", 20.0);
+    config.map_origin_m = vector2("map.origin_m", {0.0, 0.0});
+    config.map_size_m = vector2("map.size_m", {60.0, 60.0});
+    auto& f = config.filter;
+    f.min_range_m = declare_parameter<double>("filter.min_range_m", f.min_range_m);
+    f.max_range_m = declare_parameter<double>("filter.max_range_m", f.max_range_m);
+    f.min_height_m = declare_parameter<double>("filter.min_height_m", f.min_height_m);
+    f.max_height_m = declare_parameter<double>("filter.max_height_m", f.max_height_m);
+    f.voxel_leaf_m = declare_parameter<double>("filter.voxel_leaf_m", f.voxel_leaf_m);
+    f.outlier_removal = declare_parameter<bool>("filter.outlier_removal", f.outlier_removal);
+    auto& t = config.traversability;
+    t.window_radius_m = declare_parameter<double>("traversability.window_radius_m", t.window_radius_m);
+    t.tilt_max_deg = declare_parameter<double>("traversability.tilt_max_deg", t.tilt_max_deg);
+    t.step_max_m = declare_parameter<double>("traversability.step_max_m", t.step_max_m);
+    t.roughness_max_m = declare_parameter<double>("traversability.roughness_max_m", t.roughness_max_m);
+    mount_height_m_ = declare_parameter<double>("lidar.mount_height_m", 1.0);
+    history_ = perception::PoseHistory(declare_parameter<double>("pose_history_s", 2.0));
+    save_path_ = declare_parameter<std::string>("octree_save_path", "");
+    perception_ = std::make_unique<perception::TerrainPerception>(config);
+
+    const std::string prior = declare_parameter<std::string>("prior.heightmap_file", "");
+    if (!prior.empty()) {
+      terrain::HeightmapScale scale{declare_parameter<double>("prior.height_scale_m", 10.0),
+                                    declare_parameter<double>("prior.offset_m", 0.0)};
+      perception_->set_prior(terrain::load_heightmap(prior, config.map_origin_m,
+                                                     declare_parameter<double>("prior.resolution_m", 1.0), scale));
+    }
+
+    map_publisher_ = create_publisher<rtgnav_msgs::msg::TerrainMap>("/terrain/map", TransientLocalQoS(1));
+    grid_publisher_ = create_publisher<nav_msgs::msg::OccupancyGrid>("/terrain/traversability", TransientLocalQoS(1));
+    odom_subscription_ = create_subscription<nav_msgs::msg::Odometry>(
+        "/odom", SensorDataQoS(), [this](const nav_msgs::msg::Odometry& odom) { on_odom(odom); });
+    points_subscription_ = create_subscription<sensor_msgs::msg::PointCloud2>(
+        "/points", SensorDataQoS(), [this](std::shared_ptr<const sensor_msgs::msg::PointCloud2> cloud) { on_cloud(*cloud); });
+    const double rate_hz = declare_parameter<double>("publish_rate_hz", 2.0);
+    timer_ = create_timer(Duration::from_seconds(1.0 / rate_hz), [this] { publish(); });
+    if (!prior.empty()) publish();
+  }
+
+  ~TerrainPerceptionComponent() override {
+    if (!save_path_.empty() && !perception_->save_octree(save_path_)) {
+      RTGNAV_ERROR(get_logger(), "could not save the octree to %s", save_path_.c_str());
+    }
+  }
+
+ private:
+  Eigen::Vector2d vector2(const std::string& name, std::vector<double> fallback) {
+    const auto v = declare_parameter<std::vector<double>>(name, fallback);
+    if (v.size() != 2) throw std::invalid_argument(name + ": needs two numbers");
+    return {v[0], v[1]};
+  }
+
+  void on_odom(const nav_msgs::msg::Odometry& odom) {
+    perception::StampedPose pose;
+    pose.time_s = Time(odom.header().stamp()).seconds();
+    const auto& p = odom.pose().pose();
+    pose.position = {p.position().x(), p.position().y(), p.position().z()};
+    pose.orientation = Eigen::Quaterniond(p.orientation().w(), p.orientation().x(), p.orientation().y(), p.orientation().z());
+    history_.add(pose);
+  }
+
+  void on_cloud(const sensor_msgs::msg::PointCloud2& cloud) {
+    const double stamp = Time(cloud.header().stamp()).seconds();
+    const auto rover = history_.at(stamp);
+    if (!rover) {
+      warn_once("no rover pose at the cloud's stamp " + std::to_string(stamp) + " s (history empty or too old)");
+      return;
+    }
+    perception::PointCloudView view;
+    view.data = cloud.data().data();  // read in place: no copy of the cloud
+    view.data_size = cloud.data().size();
+    view.width = cloud.width();
+    view.height = cloud.height();
+    view.point_step = cloud.point_step();
+    view.row_step = cloud.row_step();
+    view.is_bigendian = cloud.is_bigendian();
+    for (const auto& field : cloud.fields()) {
+      view.fields.push_back({field.name(), field.offset(), field.datatype(), field.count()});
+    }
+    Eigen::Isometry3d sensor = Eigen::Isometry3d::Identity();
+    sensor.translate(rover->position + mount_height_m_ * (rover->orientation * Eigen::Vector3d::UnitZ()));
+    sensor.rotate(rover->orientation);
+    const auto result = perception_->add_scan(view, sensor);
+    if (!result.accepted) warn_once(result.warning);
+    ++clouds_;
+  }
+
+  void warn_once(const std::string& warning) {
+    if (warning == last_warning_) return;  // one clear warning per kind of fault, not one per cloud
+    RTGNAV_WARN(get_logger(), "%s", warning.c_str());
+    last_warning_ = warning;
+  }
+
+  // At the rate whether or not the map changed: subscribers see the component alive.
+  void publish() {
+    published_version_ = perception_->map_version();
+    const auto& map = perception_->map();
+    const Time stamp = now();
+    nav_msgs::msg::MapMetaData info;
+    info.map_load_time(stamp.to_msg());
+    info.resolution(float(map.resolution_m()));
+    info.width(uint32_t(map.cols()));
+    info.height(uint32_t(map.rows()));
+    // MapMetaData's origin is the corner of cell (0, 0); the grid's nodes are cell centres.
+    info.origin().position().x(map.origin_m().x() - map.resolution_m() / 2);
+    info.origin().position().y(map.origin_m().y() - map.resolution_m() / 2);
+
+    auto message = std::make_unique<rtgnav_msgs::msg::TerrainMap>();
+    message->header().stamp(stamp.to_msg());
+    message->header().frame_id("map");
+    message->info(info);
+    const std::pair<const char*, const char*> layers[] = {
+        {terrain::TerrainGrid::kElevation, "m"}, {perception::kSlope, "rad"}, {perception::kRoughness, "m"},
+        {perception::kStep, "m"}, {perception::kTraversability, "1"}, {perception::kObserved, "1"}};
+    for (const auto& [name, unit] : layers) {
+      rtgnav_msgs::msg::TerrainLayer layer;
+      layer.name(name);
+      layer.unit(unit);
+      const terrain::Layer& data = map.layer(name);
+      layer.data().assign(data.data(), data.data() + data.size());
+      message->layers().push_back(std::move(layer));
+    }
+    message->map_version(uint32_t(published_version_));
+    message->observed_fraction(float(perception_->observed_fraction()));
+
+    auto grid = std::make_unique<nav_msgs::msg::OccupancyGrid>();
+    grid->header(message->header());
+    grid->info(info);
+    const terrain::Layer& traversable = map.layer(perception::kTraversability);
+    grid->data().resize(size_t(traversable.size()));
+    for (Eigen::Index i = 0; i < traversable.size(); ++i) {
+      const float t = traversable.data()[i];
+      grid->data()[size_t(i)] = std::isnan(t) ? int8_t(-1) : int8_t(std::lround(100.0 * (1.0 - t)));
+    }
+    map_publisher_->publish(std::move(message));
+    grid_publisher_->publish(std::move(grid));
+  }
+
+  std::unique_ptr<perception::TerrainPerception> perception_;
+  perception::PoseHistory history_;
+  double mount_height_m_ = 1.0;
+  std::string save_path_, last_warning_;
+  uint64_t published_version_ = 0, clouds_ = 0;
+  std::shared_ptr<Publisher<rtgnav_msgs::msg::TerrainMap>> map_publisher_;
+  std::shared_ptr<Publisher<nav_msgs::msg::OccupancyGrid>> grid_publisher_;
+  std::shared_ptr<Subscription<nav_msgs::msg::Odometry>> odom_subscription_;
+  std::shared_ptr<Subscription<sensor_msgs::msg::PointCloud2>> points_subscription_;
+  std::shared_ptr<Timer> timer_;
+};
+
+}  // namespace rtgnav_perception
+
+RTGNAV_REGISTER_COMPONENT(rtgnav_perception::TerrainPerceptionComponent)

@@ -1,0 +1,121 @@
+// terrain_perception in isolation: simulated PointCloud2 and odometry in, /terrain/map and
+// /terrain/traversability asserted; a bad cloud is survived.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <optional>
+
+#include "nav_msgs/msg/occupancy_grid.hpp"
+#include "nav_msgs/msg/odometry.hpp"
+#include "rtgnav_msgs/msg/terrain_map.hpp"
+#include "rtgnav_sim/lidar.hpp"
+#include "rtgnav_terrain/surface_pose.hpp"
+#include "rtgnav_testing/component_fixture.hpp"
+#include "sensor_msgs/msg/point_cloud2.hpp"
+
+using namespace std::chrono_literals;
+using rtgnav_testing::ComponentFixture;
+
+namespace {
+
+constexpr const char* kComponent = "rtgnav_perception::TerrainPerceptionComponent";
+
+struct Recording {
+  nav_msgs::msg::Odometry odom;
+  sensor_msgs::msg::PointCloud2 cloud;
+};
+
+// What terrain_sim would publish at (x, y, psi) over a 0.1 m/m ramp in x.
+Recording record_scan(double x, double y, double psi, rtgnav::Time stamp) {
+  rtgnav::terrain::TerrainGrid truth = rtgnav::terrain::TerrainGrid::covering({0, 0}, {30, 30}, 0.05);
+  for (size_t row = 0; row < truth.rows(); ++row) {
+    for (size_t col = 0; col < truth.cols(); ++col) truth.height_at_node(col, row) = float(0.1 * truth.node_position(col, row).x());
+  }
+  const auto pose = rtgnav::terrain::SurfaceMapper(truth).pose(x, y, psi);
+  const Eigen::Vector3d position(x, y, pose.height_m);
+  rtgnav::sim::LidarParameters lidar;
+  lidar.horizontal_samples = 256;
+  const auto points = rtgnav::sim::Lidar(truth, lidar).scan(position + pose.normal, pose.orientation);
+  Recording r;
+  r.odom.header().stamp(stamp.to_msg());
+  r.odom.pose().pose().position().x(x);
+  r.odom.pose().pose().position().y(y);
+  r.odom.pose().pose().position().z(pose.height_m);
+  r.odom.pose().pose().orientation().x(pose.orientation.x());
+  r.odom.pose().pose().orientation().y(pose.orientation.y());
+  r.odom.pose().pose().orientation().z(pose.orientation.z());
+  r.odom.pose().pose().orientation().w(pose.orientation.w());
+  r.cloud.header().stamp(stamp.to_msg());
+  r.cloud.height(1);
+  r.cloud.width(uint32_t(points.size()));
+  const char* names[] = {"x", "y", "z", "intensity"};
+  for (uint32_t i = 0; i < 4; ++i) {
+    sensor_msgs::msg::PointField field;
+    field.name(names[i]);
+    field.offset(4 * i);
+    field.datatype(sensor_msgs::msg::PointField_Constants::FLOAT32);
+    field.count(1);
+    r.cloud.fields().push_back(field);
+  }
+  r.cloud.point_step(16);
+  r.cloud.row_step(16 * r.cloud.width());
+  const auto* bytes = reinterpret_cast<const uint8_t*>(points.data());
+  r.cloud.data().assign(bytes, bytes + r.cloud.row_step());
+  return r;
+}
+
+TEST(TerrainPerceptionComponent, BuildsTheTerrainMapFromCloudsAndOdometry) {
+  ComponentFixture fixture(kComponent, {.parameters = {{"map.size_m", std::vector<double>{30.0, 30.0}}}});
+  auto& map = fixture.record<rtgnav_msgs::msg::TerrainMap>("/terrain/map", rtgnav::TransientLocalQoS(1));
+  auto& grid = fixture.record<nav_msgs::msg::OccupancyGrid>("/terrain/traversability", rtgnav::TransientLocalQoS(1));
+  const Recording scan = record_scan(15, 15, 0, fixture.now());
+  fixture.publish("/odom", scan.odom, rtgnav::SensorDataQoS());
+  fixture.publish("/points", scan.cloud, rtgnav::SensorDataQoS());
+  ASSERT_TRUE(map.wait_until([](const rtgnav_msgs::msg::TerrainMap& m) { return m.map_version() >= 1; }, 2s));
+  const auto& m = *map.last();
+  ASSERT_EQ(m.layers().size(), 6u);
+  EXPECT_EQ(m.layers()[0].name(), "elevation");
+  EXPECT_EQ(m.info().width(), 150u);
+  EXPECT_FLOAT_EQ(m.info().resolution(), 0.2f);
+  EXPECT_GT(m.observed_fraction(), 0.05f);
+  // The cell at (17.1, 15.1): centre of column 85, row 75; the ramp is 0.1 x there.
+  const size_t index = 75 * m.info().width() + 85;
+  EXPECT_NEAR(m.layers()[0].data()[index], 0.1 * 17.1, 0.2);
+  EXPECT_NEAR(m.layers()[1].data()[index], std::atan(0.1), 0.02) << "slope layer";
+  ASSERT_TRUE(grid.wait_for(1, 1s));
+  const auto& occupancy = *grid.last();
+  EXPECT_EQ(occupancy.data().size(), 150u * 150u);
+  EXPECT_EQ(occupancy.data()[0], -1) << "a corner never seen is unknown";
+  EXPECT_GE(occupancy.data()[index], 0);
+  EXPECT_LE(occupancy.data()[index], 30) << "a gentle ramp is cheap";
+}
+
+TEST(TerrainPerceptionComponent, SurvivesBadCloudsAndKeepsPublishing) {
+  ComponentFixture fixture(kComponent, {.parameters = {{"map.size_m", std::vector<double>{30.0, 30.0}}}});
+  auto& map = fixture.record<rtgnav_msgs::msg::TerrainMap>("/terrain/map", rtgnav::TransientLocalQoS(1));
+  const Recording scan = record_scan(15, 15, 0, rtgnav::Time(0));
+  // Odometry for 3 s at 10 Hz: the 2 s pose history then starts at about 1 s.
+  fixture.publish_every<nav_msgs::msg::Odometry>("/odom", 100ms, std::function<std::optional<nav_msgs::msg::Odometry>(size_t)>(
+      [&](size_t i) {
+        if (i >= 30) return std::optional<nav_msgs::msg::Odometry>();
+        nav_msgs::msg::Odometry odom = scan.odom;
+        odom.header().stamp(fixture.now().to_msg());
+        return std::optional<nav_msgs::msg::Odometry>(odom);
+      }), rtgnav::SensorDataQoS());
+  fixture.advance(3s);
+  sensor_msgs::msg::PointCloud2 no_z = scan.cloud;
+  no_z.fields().erase(no_z.fields().begin() + 2);
+  no_z.header().stamp(fixture.now().to_msg());
+  fixture.publish("/points", no_z, rtgnav::SensorDataQoS());
+  fixture.publish("/points", scan.cloud, rtgnav::SensorDataQoS());  // stamped 0 s: older than the history
+  fixture.advance(1s);
+  EXPECT_EQ(fixture.received_by_component("/points"), 2u);
+  EXPECT_EQ(map.last()->map_version(), 0u) << "nothing was inserted";
+  const size_t before = map.count();
+  fixture.advance(2s);
+  EXPECT_GE(map.count(), before + 3) << "still publishing at 2 Hz";
+}
+
+}  // namespace

@@ -1,0 +1,26 @@
+cmake_minimum_required(VERSION 3.16)
+project(rtgnav_tools CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(rtgnav_perception REQUIRED)
+find_package(rtgnav_sim REQUIRED)
+find_package(rtgnav_terrain REQUIRED)
+
+add_executable(rtgnav src/main.cpp src/bench_perception.cpp)
+target_link_libraries(rtgnav PRIVATE rtgnav_perception::rtgnav_perception rtgnav_sim::rtgnav_sim
+  rtgnav_terrain::rtgnav_terrain)
+install(TARGETS rtgnav DESTINATION bin)
+install(FILES package.xml DESTINATION share/${PROJECT_NAME})
+
+include(CTest)
+if(BUILD_TESTING)
+  # The command runs: a one-scan benchmark exits 0 and prints its JSON.
+  add_test(NAME rtgnav_bench_perception_json COMMAND rtgnav bench perception --json --scans 1)
+  set_tests_properties(rtgnav_bench_perception_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"insert_0.2m_median_ms\": [0-9.]+" TIMEOUT 120)
+  add_test(NAME rtgnav_unknown_command COMMAND rtgnav frobnicate)
+  set_tests_properties(rtgnav_unknown_command PROPERTIES WILL_FAIL TRUE)
+endif()
