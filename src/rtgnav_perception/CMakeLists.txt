@@ -12,6 +12,7 @@ find_package(rtgnav_core REQUIRED)
 find_package(rtgnav_msgs REQUIRED)
 find_package(sensor_msgs REQUIRED)
 find_package(nav_msgs REQUIRED)
+find_package(std_msgs REQUIRED)
 
 # The pipeline: PCL and OctoMap only in its .cpp files (pimpl), so users include neither.
 add_library(rtgnav_perception SHARED
@@ -29,7 +30,7 @@ target_link_libraries(rtgnav_perception PUBLIC rtgnav_terrain::rtgnav_terrain
 
 add_library(rtgnav_perception_components SHARED src/terrain_perception_component.cpp)
 target_link_libraries(rtgnav_perception_components PUBLIC rtgnav_perception rtgnav_core::rtgnav_core
-  rtgnav_msgs::rtgnav_msgs sensor_msgs::sensor_msgs nav_msgs::nav_msgs)
+  rtgnav_msgs::rtgnav_msgs sensor_msgs::sensor_msgs nav_msgs::nav_msgs std_msgs::std_msgs)
 rtgnav_register_components(TARGET rtgnav_perception_components CLASSES rtgnav_perception::TerrainPerceptionComponent)
 rtgnav_add_component_executable(terrain_perception CLASS rtgnav_perception::TerrainPerceptionComponent
                                 TARGET rtgnav_perception_components)
@@ -56,7 +57,8 @@ if(BUILD_TESTING)
   find_package(rtgnav_testing REQUIRED)
   add_executable(test_terrain_perception_component test/test_terrain_perception_component.cpp)
   target_link_libraries(test_terrain_perception_component PRIVATE rtgnav_testing::rtgnav_testing
-    rtgnav_sim::rtgnav_sim rtgnav_msgs::rtgnav_msgs sensor_msgs::sensor_msgs nav_msgs::nav_msgs GTest::gtest_main)
+    rtgnav_sim::rtgnav_sim rtgnav_msgs::rtgnav_msgs sensor_msgs::sensor_msgs nav_msgs::nav_msgs std_msgs::std_msgs
+    GTest::gtest_main)
   set_target_properties(test_terrain_perception_component PROPERTIES CXX_STANDARD 20)
   target_compile_options(test_terrain_perception_component PRIVATE -Wno-missing-field-initializers)
   add_dependencies(test_terrain_perception_component rtgnav_perception_components)

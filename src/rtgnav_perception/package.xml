@@ -15,6 +15,7 @@
   <depend>rtgnav_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>nav_msgs</depend>
+  <depend>std_msgs</depend>
   <test_depend>libgtest-dev</test_depend>
   <test_depend>rtgnav_sim</test_depend>
   <test_depend>rtgnav_testing</test_depend>

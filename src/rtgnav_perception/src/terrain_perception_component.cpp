@@ -12,6 +12,7 @@
 #include "rtgnav_perception/terrain_perception.hpp"
 #include "rtgnav_terrain/heightmap_io.hpp"
 #include "sensor_msgs/msg/point_cloud2.hpp"
+#include "std_msgs/msg/string.hpp"
 
 namespace rtgnav_perception {
 
@@ -57,6 +58,13 @@ class TerrainPerceptionComponent : public Node {
         "/odom", SensorDataQoS(), [this](const nav_msgs::msg::Odometry& odom) { on_odom(odom); });
     points_subscription_ = create_subscription<sensor_msgs::msg::PointCloud2>(
         "/points", SensorDataQoS(), [this](std::shared_ptr<const sensor_msgs::msg::PointCloud2> cloud) { on_cloud(*cloud); });
+    // On request: a path on ~/save_octree writes the OctoMap there (.bt).
+    save_subscription_ = create_subscription<std_msgs::msg::String>(
+        "~/save_octree", QoS(1), [this](const std_msgs::msg::String& path) {
+          const bool saved = perception_->save_octree(path.data());
+          RTGNAV_LOG_(get_logger(), saved ? LogLevel::Info : LogLevel::Error, "%s the octree to %s",
+                      saved ? "saved" : "could not save", path.data().c_str());
+        });
     const double rate_hz = declare_parameter<double>("publish_rate_hz", 2.0);
     timer_ = create_timer(Duration::from_seconds(1.0 / rate_hz), [this] { publish(); });
     if (!prior.empty()) publish();
@@ -170,6 +178,7 @@ class TerrainPerceptionComponent : public Node {
   std::shared_ptr<Publisher<nav_msgs::msg::OccupancyGrid>> grid_publisher_;
   std::shared_ptr<Subscription<nav_msgs::msg::Odometry>> odom_subscription_;
   std::shared_ptr<Subscription<sensor_msgs::msg::PointCloud2>> points_subscription_;
+  std::shared_ptr<Subscription<std_msgs::msg::String>> save_subscription_;
   std::shared_ptr<Timer> timer_;
 };
 

@@ -29,12 +29,22 @@ void for_cells(const terrain::TerrainGrid& grid, Eigen::Vector2i min_cell, Eigen
   }
 }
 
-void evaluate_cell(terrain::TerrainGrid& grid, const TraversabilityConfig& config, int row, int col) {
-  const terrain::Layer& z = grid.elevation();
-  terrain::Layer& slope = grid.layer(kSlope);
-  terrain::Layer& roughness = grid.layer(kRoughness);
-  terrain::Layer& step = grid.layer(kStep);
-  terrain::Layer& traversable = grid.layer(kTraversability);
+// The layers one evaluation reads and writes, looked up once per update.
+struct Layers {
+  explicit Layers(terrain::TerrainGrid& grid)
+      : z(grid.elevation()), slope(grid.layer(kSlope)), roughness(grid.layer(kRoughness)), step(grid.layer(kStep)),
+        traversable(grid.layer(kTraversability)) {}
+  const terrain::Layer& z;
+  terrain::Layer &slope, &roughness, &step, &traversable;
+};
+
+void evaluate_cell(const terrain::TerrainGrid& grid, Layers& layers, const TraversabilityConfig& config, int row,
+                   int col) {
+  const terrain::Layer& z = layers.z;
+  terrain::Layer& slope = layers.slope;
+  terrain::Layer& roughness = layers.roughness;
+  terrain::Layer& step = layers.step;
+  terrain::Layer& traversable = layers.traversable;
   const int cols = int(grid.cols()), rows = int(grid.rows());
   const int reach = window_reach(grid, config);
   const double res = grid.resolution_m();
@@ -97,12 +107,14 @@ void evaluate_cell(terrain::TerrainGrid& grid, const TraversabilityConfig& confi
 void update_traversability(terrain::TerrainGrid& grid, const TraversabilityConfig& config, Eigen::Vector2i min_cell,
                            Eigen::Vector2i max_cell) {
   ensure_layers(grid);
-  for_cells(grid, min_cell, max_cell, [&](int row, int col) { evaluate_cell(grid, config, row, col); });
+  Layers layers(grid);
+  for_cells(grid, min_cell, max_cell, [&](int row, int col) { evaluate_cell(grid, layers, config, row, col); });
 }
 
 void update_traversability_around(terrain::TerrainGrid& grid, const TraversabilityConfig& config,
                                   const std::vector<Eigen::Vector2i>& changed) {
   ensure_layers(grid);
+  Layers layers(grid);
   const int reach = window_reach(grid, config);
   // Each cell once, however many changed cells its window holds.
   Eigen::Matrix<uint8_t, Eigen::Dynamic, Eigen::Dynamic> pending =
@@ -111,7 +123,7 @@ void update_traversability_around(terrain::TerrainGrid& grid, const Traversabili
     for_cells(grid, cell - Eigen::Vector2i::Constant(reach), cell + Eigen::Vector2i::Constant(reach), [&](int row, int col) {
       if (pending(row, col)) return;
       pending(row, col) = 1;
-      evaluate_cell(grid, config, row, col);
+      evaluate_cell(grid, layers, config, row, col);
     });
   }
 }

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <functional>
 #include <optional>
 
@@ -14,6 +16,7 @@
 #include "rtgnav_terrain/surface_pose.hpp"
 #include "rtgnav_testing/component_fixture.hpp"
 #include "sensor_msgs/msg/point_cloud2.hpp"
+#include "std_msgs/msg/string.hpp"
 
 using namespace std::chrono_literals;
 using rtgnav_testing::ComponentFixture;
@@ -84,6 +87,17 @@ TEST(TerrainPerceptionComponent, BuildsTheTerrainMapFromCloudsAndOdometry) {
   const size_t index = 75 * m.info().width() + 85;
   EXPECT_NEAR(m.layers()[0].data()[index], 0.1 * 17.1, 0.2);
   EXPECT_NEAR(m.layers()[1].data()[index], std::atan(0.1), 0.02) << "slope layer";
+  // The OctoMap on request.
+  const std::string path = "/tmp/rtgnav_octree_" + std::to_string(getpid()) + ".bt";
+  std_msgs::msg::String request;
+  request.data(path);
+  fixture.publish("~/save_octree", request, rtgnav::QoS(1));
+  fixture.advance(100ms);
+  std::ifstream saved(path);
+  std::string first_line;
+  std::getline(saved, first_line);
+  EXPECT_EQ(first_line, "# Octomap OcTree binary file");
+  std::remove(path.c_str());
   ASSERT_TRUE(grid.wait_for(1, 1s));
   const auto& occupancy = *grid.last();
   EXPECT_EQ(occupancy.data().size(), 150u * 150u);

@@ -69,11 +69,15 @@ int bench_perception(const std::vector<std::string>& args) {
   for (const auto& c : clouds) points += double(c.size());
   points /= double(clouds.size());
 
+  // 0.1 m and 0.2 m as configured by default, and 0.2 m with the statistical outlier
+  // removal switched on (the costly optional stage), keyed 0.21 in the results.
   std::map<double, std::map<std::string, Stats>> results;
-  for (double resolution : {0.1, 0.2}) {
+  for (double key : {0.1, 0.2, 0.21}) {
+    const double resolution = key > 0.2 ? 0.2 : key;
     perception::PerceptionConfig config;
     config.octree_resolution_m = resolution;
     config.filter.voxel_leaf_m = resolution;  // one return per voxel is all the octree keeps
+    config.filter.outlier_removal = key > 0.2;
     perception::TerrainPerception pipeline(config);
     std::map<std::string, std::vector<double>> samples;
     for (size_t i = 0; i < clouds.size(); ++i) {
@@ -87,31 +91,36 @@ int bench_perception(const std::vector<std::string>& args) {
       view.fields = {{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}, {"intensity", 12, 7, 1}};
       const auto result = pipeline.add_scan(view, poses[i]);
       samples["filter"].push_back(result.timings.convert_ms + result.timings.filter_ms);
+      samples["outlier_removal"].push_back(result.timings.outlier_ms);
       samples["insert"].push_back(result.timings.insert_ms);
       samples["traversability"].push_back(result.timings.traversability_ms);
       samples["total"].push_back(result.timings.total_ms());
-      if (!json) std::fprintf(stderr, "\rresolution %.1f m: scan %zu/%zu", resolution, i + 1, clouds.size());
+      if (!json) std::fprintf(stderr, "\rresolution %.1f m%s: scan %zu/%zu", resolution, key > 0.2 ? " + outliers" : "",
+                              i + 1, clouds.size());
     }
     if (!json) std::fprintf(stderr, "\n");
-    for (auto& [stage, values] : samples) results[resolution][stage] = stats_of(values);
+    for (auto& [stage, values] : samples) results[key][stage] = stats_of(values);
   }
 
   if (json) {
     std::printf("{\"scans\": %zu, \"points_per_scan\": %.0f", clouds.size(), points);
-    for (const auto& [resolution, stages] : results) {
+    for (const auto& [key, stages] : results) {
+      const std::string suffix = key > 0.2 ? "0.2m_with_outlier_removal" : (key < 0.15 ? "0.1m" : "0.2m");
       for (const auto& [stage, s] : stages) {
-        std::printf(", \"%s_%.1fm_median_ms\": %.3f, \"%s_%.1fm_p99_ms\": %.3f", stage.c_str(), resolution, s.median_ms,
-                    stage.c_str(), resolution, s.p99_ms);
+        std::printf(", \"%s_%s_median_ms\": %.3f, \"%s_%s_p99_ms\": %.3f", stage.c_str(), suffix.c_str(), s.median_ms,
+                    stage.c_str(), suffix.c_str(), s.p99_ms);
       }
     }
     std::printf("}\n");
   } else {
     std::printf("perception per scan: %zu scans, %.0f points each (32 x 1024 LiDAR, 20 m)\n", clouds.size(), points);
-    std::printf("%-10s %-16s %10s %10s %10s\n", "resolution", "stage", "median_ms", "p99_ms", "mean_ms");
-    for (const auto& [resolution, stages] : results) {
-      for (const char* stage : {"filter", "insert", "traversability", "total"}) {
+    std::printf("%-18s %-16s %10s %10s %10s\n", "resolution", "stage", "median_ms", "p99_ms", "mean_ms");
+    for (const auto& [key, stages] : results) {
+      const std::string label = key > 0.2 ? "0.2 m + outliers" : (key < 0.15 ? "0.1 m" : "0.2 m");
+      for (const char* stage : {"filter", "outlier_removal", "insert", "traversability", "total"}) {
         const Stats& s = stages.at(stage);
-        std::printf("%-10.1f %-16s %10.2f %10.2f %10.2f\n", resolution, stage, s.median_ms, s.p99_ms, s.mean_ms);
+        if (std::string(stage) == "outlier_removal" && key <= 0.2) continue;
+        std::printf("%-18s %-16s %10.2f %10.2f %10.2f\n", label.c_str(), stage, s.median_ms, s.p99_ms, s.mean_ms);
       }
     }
   }
