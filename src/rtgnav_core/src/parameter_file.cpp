@@ -98,8 +98,15 @@ std::string with_leading_slash(const std::string& name) {
 // Walks one YAML document of a parameters file, appending an entry per parameter.
 class ParameterFileReader {
  public:
-  ParameterFileReader(const std::string& path, std::vector<ParameterFileEntry>& entries)
-      : path_(path), entries_(entries) {}
+  ParameterFileReader(const std::string& path, std::vector<ParameterFileEntry>& entries, bool skip_nulls = false)
+      : path_(path), entries_(entries), skip_nulls_(skip_nulls) {}
+
+  // A document that is itself the parameter map (no node names, no ros__parameters).
+  void read_flat_document(const YAML::Node& document) {
+    if (document.IsNull()) return;
+    if (!document.IsMap()) fail(line_of(document), "the top level must be a map, found " + describe_kind(document));
+    read_parameters(document, "", "");
+  }
 
   void read_document(const YAML::Node& document) {
     if (document.IsNull()) return;  // an empty document, as an empty file: nothing
@@ -183,6 +190,7 @@ class ParameterFileReader {
         read_parameters(value, node_pattern, name);
         continue;
       }
+      if (skip_nulls_ && value.IsNull()) continue;  // null: "the default" in a scenario file
       ParameterFileEntry entry;
       entry.node_pattern = node_pattern;
       entry.name = name;
@@ -219,6 +227,7 @@ class ParameterFileReader {
 
   const std::string& path_;
   std::vector<ParameterFileEntry>& entries_;
+  bool skip_nulls_;
 };
 
 std::string read_whole_file(const std::string& path) {
@@ -255,6 +264,19 @@ std::vector<ParameterFileEntry> load_parameter_file(const std::string& path) {
   std::vector<ParameterFileEntry> entries;
   ParameterFileReader reader(path, entries);
   for (const YAML::Node& document : documents) reader.read_document(document);
+  return entries;
+}
+
+std::vector<ParameterFileEntry> load_flat_yaml_file(const std::string& path) {
+  const std::string text = read_whole_file(path);
+  YAML::Node document;
+  try {
+    document = YAML::Load(text);
+  } catch (const YAML::Exception& error) {
+    throw ParameterFileError(path + ":" + std::to_string(error.mark.line + 1) + ": YAML syntax error: " + error.msg);
+  }
+  std::vector<ParameterFileEntry> entries;
+  ParameterFileReader(path, entries, /*skip_nulls=*/true).read_flat_document(document);
   return entries;
 }
 

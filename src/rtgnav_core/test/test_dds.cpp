@@ -68,6 +68,10 @@ TEST_F(DdsTest, ComposedTalkerListenerIntraProcessWhileRemoteListenerHearsAll) {
       rtgnav::NodeOptions().with_context(context).append_parameter_override("period_s", 0.05));
   auto local_subscription = only_subscription(*listener);
   ASSERT_NE(local_subscription, nullptr);
+  // The talker's timer fires only once the executor spins: first let its writer match the
+  // remote reader, so that the remote listener can hear message 1.
+  ASSERT_EQ(talker->get_publishers().size(), 1u);
+  ASSERT_TRUE(wait_until([&] { return talker->get_publishers()[0]->get_remote_subscription_count() == 1; }));
 
   rtgnav::SingleThreadedExecutor executor;
   executor.add_node(talker);

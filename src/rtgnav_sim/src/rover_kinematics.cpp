@@ -53,6 +53,10 @@ void RoverKinematics::step_to(double time_s) {
     state_.x_m += v_p * std::cos(psi0) * dt;
     state_.y_m += v_p * std::sin(psi0) * dt;
   }
+  // Drift: on a cross slope (roll > 0: left side up) the rover slides to its right.
+  const double lateral = -limits_.drift_per_radian * state_.surface.roll_rad * std::abs(v_p);
+  state_.x_m += -lateral * std::sin(psi0) * dt;
+  state_.y_m += lateral * std::cos(psi0) * dt;
   state_.psi_rad = std::remainder(psi0 + omega_p * dt, 2 * M_PI);
   state_.a_projected_m_s2 = (v_p - state_.v_projected_m_s) / dt;
   state_.omegadot_projected_rad_s2 = (omega_p - state_.omega_projected_rad_s) / dt;

@@ -5,12 +5,16 @@
 // Parameter names follow the scenario schema: terrain.*, mission.start.*, sim.*.
 #include <cmath>
 #include <memory>
+#include <map>
 #include <random>
+#include <set>
+#include <type_traits>
 
 #include "geometry_msgs/msg/twist.hpp"
 #include "nav_msgs/msg/odometry.hpp"
 #include "rosgraph_msgs/msg/clock.hpp"
 #include "rtgnav_core/component.hpp"
+#include "rtgnav_core/parameter_file.hpp"
 #include "rtgnav_msgs/msg/power_sample.hpp"
 #include "rtgnav_power/power_config.hpp"
 #include "rtgnav_sim/lidar.hpp"
@@ -27,13 +31,20 @@ using namespace rtgnav;
 class TerrainSimComponent : public Node {
  public:
   explicit TerrainSimComponent(const NodeOptions& options) : Node("terrain_sim", options) {
-    const std::string power_file = declare_parameter<std::string>("power_config_file", "");
+    // A scenario file gives the defaults of every parameter below (its keys are their
+    // names); -p and parameter files still override it.
+    scenario_path_ = declare_parameter<std::string>("scenario_file", "");
+    if (!scenario_path_.empty()) {
+      for (auto& entry : load_flat_yaml_file(scenario_path_)) scenario_.emplace(entry.name, std::move(entry));
+    }
+    std::string power_file = declare_parameter<std::string>("power_config_file", "");
+    if (power_file.empty()) power_file = scenario_path_;  // its rover: and power: sections
     power_ = power_file.empty() ? power::PowerConfig{} : power::load_power_config(power_file);
-    const double start_x = declare_parameter<double>("mission.start.x_m", 5.0);
-    const double start_y = declare_parameter<double>("mission.start.y_m", 5.0);
-    const double start_yaw = declare_parameter<double>("mission.start.yaw_rad", 0.0);
-    const double goal_x = declare_parameter<double>("mission.goal.x_m", 50.0);
-    const double goal_y = declare_parameter<double>("mission.goal.y_m", 45.0);
+    const double start_x = param<double>("mission.start.x_m", 5.0);
+    const double start_y = param<double>("mission.start.y_m", 5.0);
+    const double start_yaw = param<double>("mission.start.yaw_rad", 0.0);
+    const double goal_x = param<double>("mission.goal.x_m", 50.0);
+    const double goal_y = param<double>("mission.goal.y_m", 45.0);
     make_terrain({{start_x, start_y}, {goal_x, goal_y}});
     mapper_ = std::make_unique<terrain::SurfaceMapper>(
         terrain_.grid, terrain::FootprintSampling{power_.rover.footprint_length_m, power_.rover.footprint_width_m, 5, 7});
@@ -43,31 +54,32 @@ class TerrainSimComponent : public Node {
     limits.v_max_m_s = power_.rover.limits.v_max_m_s;
     limits.omega_max_rad_s = power_.rover.limits.omega_max_rad_s;
     limits.a_max_m_s2 = power_.rover.limits.a_lon_max_m_s2;
-    limits.omegadot_max_rad_s2 = declare_parameter<double>("sim.omegadot_max_rad_s2", 1.0);
-    limits.command_timeout_s = declare_parameter<double>("sim.command_timeout_s", 0.5);
-    limits.slip_per_radian = declare_parameter<double>("sim.slip_per_radian", 0.0);
+    limits.omegadot_max_rad_s2 = param<double>("sim.omegadot_max_rad_s2", 1.0);
+    limits.command_timeout_s = param<double>("sim.command_timeout_s", 0.5);
+    limits.slip_per_radian = param<double>("sim.slip_per_radian", 0.0);
+    limits.drift_per_radian = param<double>("sim.drift_per_radian", 0.0);
     rover_ = std::make_unique<sim::RoverKinematics>(*mapper_, limits, start_x, start_y, start_yaw);
 
     sim::PowerSensorParameters sensor;
-    sensor.resistance_mismatch_pct = declare_parameter<double>("sim.mismatch.resistance_pct", 10.0);
-    sensor.patch_size_m = declare_parameter<double>("sim.mismatch.patch_size_m", 5.0);
-    sensor.noise_w = declare_parameter<double>("sim.noise.power_w", 0.0);
+    sensor.resistance_mismatch_pct = param<double>("sim.mismatch.resistance_pct", 10.0);
+    sensor.patch_size_m = param<double>("sim.mismatch.patch_size_m", 5.0);
+    sensor.noise_w = param<double>("sim.noise.power_w", 0.0);
     sensor.seed = seed_;
     power_sensor_ = std::make_unique<sim::PowerSensor>(power_.rover, power_.sources, power_.options, sensor);
-    odom_noise_m_ = declare_parameter<double>("sim.noise.odom_m", 0.0);
+    odom_noise_m_ = param<double>("sim.noise.odom_m", 0.0);
     noise_rng_.seed(seed_ + 1);
 
     sim::LidarParameters lidar;
-    lidar.channels = static_cast<int>(declare_parameter<int64_t>("sim.lidar.channels", 32));
-    lidar.horizontal_samples = static_cast<int>(declare_parameter<int64_t>("sim.lidar.horizontal_samples", 1024));
-    const auto fov = declare_parameter<std::vector<double>>("sim.lidar.vertical_fov_deg", {-25.0, 15.0});
+    lidar.channels = static_cast<int>(param<int64_t>("sim.lidar.channels", 32));
+    lidar.horizontal_samples = static_cast<int>(param<int64_t>("sim.lidar.horizontal_samples", 1024));
+    const auto fov = param<std::vector<double>>("sim.lidar.vertical_fov_deg", {-25.0, 15.0});
     if (fov.size() != 2) throw std::invalid_argument("sim.lidar.vertical_fov_deg: needs [min, max]");
     lidar.vertical_fov_min_deg = fov[0];
     lidar.vertical_fov_max_deg = fov[1];
-    lidar.range_m = declare_parameter<double>("sim.lidar.range_m", 20.0);
-    lidar.rate_hz = declare_parameter<double>("sim.lidar.rate_hz", 10.0);
-    lidar.mount_height_m = declare_parameter<double>("sim.lidar.mount_height_m", 1.0);
-    lidar.noise_m = declare_parameter<double>("sim.lidar.noise_m", 0.0);
+    lidar.range_m = param<double>("sim.lidar.range_m", 20.0);
+    lidar.rate_hz = param<double>("sim.lidar.rate_hz", 10.0);
+    lidar.mount_height_m = param<double>("sim.lidar.mount_height_m", 1.0);
+    lidar.noise_m = param<double>("sim.lidar.noise_m", 0.0);
     lidar_ = std::make_unique<sim::Lidar>(terrain_.grid, lidar);
     lidar_mount_height_m_ = lidar.mount_height_m;
 
@@ -79,10 +91,11 @@ class TerrainSimComponent : public Node {
         "/cmd_vel", QoS(10), [this](const geometry_msgs::msg::Twist& twist) {
           rover_->command(twist.linear().x(), twist.angular().z(), seconds_since_start());
         });
-    const double rate_hz = declare_parameter<double>("sim.rate_hz", 50.0);
+    const double rate_hz = param<double>("sim.rate_hz", 50.0);
     step_timer_ = create_timer(Duration::from_seconds(1.0 / rate_hz), [this] { step(); });
     if (lidar.rate_hz > 0) lidar_timer_ = create_timer(Duration::from_seconds(1.0 / lidar.rate_hz), [this] { scan(); });
-    if (declare_parameter<bool>("sim.publish_clock", false)) start_clock();
+    if (param<bool>("sim.publish_clock", false)) start_clock();
+    reject_unknown_scenario_keys();
     RTGNAV_INFO(get_logger(), "terrain %zu x %zu nodes at %.2f m, %zu craters, %zu rocks; rover at (%.2f, %.2f)",
                 terrain_.grid.cols(), terrain_.grid.rows(), terrain_.grid.resolution_m(), terrain_.craters.size(),
                 terrain_.rocks.size(), start_x, start_y);
@@ -91,44 +104,83 @@ class TerrainSimComponent : public Node {
   const terrain::LunarTerrain& terrain() const { return terrain_; }
 
  private:
+  // declare_parameter with the scenario file's value, if it has one, as the default.
+  template <typename T>
+  T param(const std::string& name, const T& fallback) {
+    consumed_.insert(name);
+    const auto found = scenario_.find(name);
+    if (found == scenario_.end()) return declare_parameter<T>(name, fallback);
+    return declare_parameter<T>(name, scenario_value<T>(found->second));
+  }
+
+  template <typename T>
+  T scenario_value(const ParameterFileEntry& entry) const {
+    const ParameterValue& value = entry.value;
+    // A scenario may write 60 for 60.0: numbers widen to what the parameter holds.
+    if constexpr (std::is_same_v<T, double>) {
+      if (value.type() == ParameterType::Integer) return double(value.get<int64_t>());
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      if (value.type() == ParameterType::IntegerArray) {
+        const auto integers = value.get<std::vector<int64_t>>();
+        return std::vector<double>(integers.begin(), integers.end());
+      }
+    }
+    try {
+      return value.get<T>();
+    } catch (const ParameterTypeError& error) {
+      throw std::invalid_argument(scenario_path_ + ":" + std::to_string(entry.line) + ": key '" + entry.name +
+                                  "': " + error.what());
+    }
+  }
+
+  // Keys of the simulator's own sections that no parameter reads are typos: errors.
+  void reject_unknown_scenario_keys() const {
+    for (const auto& [name, entry] : scenario_) {
+      const bool ours = name.rfind("terrain.", 0) == 0 || name.rfind("sim.", 0) == 0;
+      if (ours && !consumed_.count(name) && name != "terrain.gravity_m_s2") {
+        throw std::invalid_argument(scenario_path_ + ":" + std::to_string(entry.line) + ": unknown key '" + name + "'");
+      }
+    }
+  }
+
   void make_terrain(const std::vector<Eigen::Vector2d>& keep_clear) {
     terrain::LunarTerrainParameters p;
-    const auto size = declare_parameter<std::vector<double>>("terrain.size_m", {60.0, 60.0});
-    const auto origin = declare_parameter<std::vector<double>>("terrain.origin_m", {0.0, 0.0});
+    const auto size = param<std::vector<double>>("terrain.size_m", {60.0, 60.0});
+    const auto origin = param<std::vector<double>>("terrain.origin_m", {0.0, 0.0});
     if (size.size() != 2) throw std::invalid_argument("terrain.size_m: needs [x, y]");
     if (origin.size() != 2) throw std::invalid_argument("terrain.origin_m: needs [x, y]");
     p.size_m = {size[0], size[1]};
     p.origin_m = {origin[0], origin[1]};
-    p.resolution_m = declare_parameter<double>("terrain.resolution_m", 0.1);
+    p.resolution_m = param<double>("terrain.resolution_m", 0.1);
     if (!(p.resolution_m > 0)) {
       throw std::invalid_argument("terrain.resolution_m = " + std::to_string(p.resolution_m) + ": must be > 0");
     }
-    seed_ = static_cast<uint64_t>(declare_parameter<int64_t>("scenario.seed", 1));
+    seed_ = static_cast<uint64_t>(param<int64_t>("scenario.seed", 1));
     p.seed = seed_;
     auto range = [this](const std::string& name, terrain::Range fallback) {
-      const auto v = declare_parameter<std::vector<double>>(name, {fallback.min, fallback.max});
+      const auto v = param<std::vector<double>>(name, {fallback.min, fallback.max});
       if (v.size() != 2) throw std::invalid_argument(name + ": needs [min, max]");
       return terrain::Range{v[0], v[1]};
     };
-    p.hills.count = static_cast<int>(declare_parameter<int64_t>("terrain.hills.count", p.hills.count));
+    p.hills.count = static_cast<int>(param<int64_t>("terrain.hills.count", p.hills.count));
     p.hills.height_m = range("terrain.hills.height_m", p.hills.height_m);
     p.hills.radius_m = range("terrain.hills.radius_m", p.hills.radius_m);
-    p.craters.count = static_cast<int>(declare_parameter<int64_t>("terrain.craters.count", p.craters.count));
+    p.craters.count = static_cast<int>(param<int64_t>("terrain.craters.count", p.craters.count));
     p.craters.diameter_m = range("terrain.craters.diameter_m", p.craters.diameter_m);
-    p.craters.depth_to_diameter = declare_parameter<double>("terrain.craters.depth_to_diameter", p.craters.depth_to_diameter);
+    p.craters.depth_to_diameter = param<double>("terrain.craters.depth_to_diameter", p.craters.depth_to_diameter);
     p.craters.rim_height_to_diameter =
-        declare_parameter<double>("terrain.craters.rim_height_to_diameter", p.craters.rim_height_to_diameter);
-    p.rocks.count = static_cast<int>(declare_parameter<int64_t>("terrain.rocks.count", p.rocks.count));
+        param<double>("terrain.craters.rim_height_to_diameter", p.craters.rim_height_to_diameter);
+    p.rocks.count = static_cast<int>(param<int64_t>("terrain.rocks.count", p.rocks.count));
     p.rocks.diameter_m = range("terrain.rocks.diameter_m", p.rocks.diameter_m);
-    p.roughness.amplitude_m = declare_parameter<double>("terrain.roughness.amplitude_m", p.roughness.amplitude_m);
-    p.roughness.wavelength_m = declare_parameter<double>("terrain.roughness.wavelength_m", p.roughness.wavelength_m);
+    p.roughness.amplitude_m = param<double>("terrain.roughness.amplitude_m", p.roughness.amplitude_m);
+    p.roughness.wavelength_m = param<double>("terrain.roughness.wavelength_m", p.roughness.wavelength_m);
     for (const auto& point : keep_clear) p.keep_clear.emplace_back(point, 3.0);  // start and goal stay drivable
 
-    const std::string heightmap = declare_parameter<std::string>("terrain.heightmap.file", "");
+    const std::string heightmap = param<std::string>("terrain.heightmap.file", "");
+    terrain::HeightmapScale scale;
+    scale.height_scale_m = param<double>("terrain.heightmap.height_scale_m", 10.0);
+    scale.offset_m = param<double>("terrain.heightmap.offset_m", 0.0);
     if (!heightmap.empty()) {
-      terrain::HeightmapScale scale;
-      scale.height_scale_m = declare_parameter<double>("terrain.heightmap.height_scale_m", 10.0);
-      scale.offset_m = declare_parameter<double>("terrain.heightmap.offset_m", 0.0);
       terrain_.grid = terrain::load_heightmap(heightmap, p.origin_m, p.resolution_m, scale);
     } else {
       terrain_ = terrain::generate_lunar_terrain(p);
@@ -222,7 +274,7 @@ class TerrainSimComponent : public Node {
 
   // As the clock source of a split graph: simulated time = real_time_factor x wall time.
   void start_clock() {
-    const double factor = declare_parameter<double>("sim.real_time_factor", 1.0);
+    const double factor = param<double>("sim.real_time_factor", 1.0);
     if (!(factor > 0)) throw std::invalid_argument("sim.real_time_factor must be > 0 when sim.publish_clock is set");
     clock_publisher_ = create_publisher<rosgraph_msgs::msg::Clock>("/clock", QoS(1));
     const auto wall_start = std::chrono::steady_clock::now();
@@ -237,6 +289,9 @@ class TerrainSimComponent : public Node {
     });
   }
 
+  std::string scenario_path_;
+  std::map<std::string, ParameterFileEntry> scenario_;
+  std::set<std::string> consumed_;
   power::PowerConfig power_;
   terrain::LunarTerrain terrain_;
   uint64_t seed_ = 1;

@@ -67,6 +67,39 @@ TEST(Kinematics, ClimbingAtBodySpeedMovesAtItsProjection) {
   EXPECT_NEAR(power::motion_power(power::RoverParameters{}, motion).body_speed_m_s, 0.8, 1e-6);
 }
 
+TEST(Kinematics, SlipsClimbingAndDriftsDownACrossSlope) {
+  // A cross slope rising to the left (+y) by 10 deg, driving along +x.
+  const double rise = std::tan(10 * M_PI / 180);
+  const auto grid = grid_from([&](double, double y) { return rise * y; });
+  const terrain::SurfaceMapper mapper(grid);
+  sim::KinematicsLimits limits;
+  limits.a_max_m_s2 = 100;
+  limits.drift_per_radian = 0.5;
+  sim::RoverKinematics rover(mapper, limits, 10.0, 20.0, 0.0);
+  double t = 0;
+  for (int i = 0; i < 100; ++i) {
+    rover.command(0.5, 0.0, t);
+    rover.step_to(t += 0.05);
+  }
+  ASSERT_GT(rover.state().surface.roll_rad, 0.0);
+  // Sideways at 0.5 * roll * 0.5 m/s for about 5 s: downhill, to the right (-y).
+  const double expected = -0.5 * rover.state().surface.roll_rad * 0.5 * 5.0;
+  EXPECT_NEAR(rover.state().y_m - 20.0, expected, 0.01);
+  // Climbing a 20 deg slope with slip 1 per radian: 35 % slower over the ground.
+  const auto hill = grid_from([](double x, double) { return std::tan(20 * M_PI / 180) * x; });
+  const terrain::SurfaceMapper hill_mapper(hill);
+  limits.drift_per_radian = 0;
+  limits.slip_per_radian = 1.0;
+  sim::RoverKinematics climber(hill_mapper, limits, 10.0, 20.0, 0.0);
+  t = 0;
+  for (int i = 0; i < 20; ++i) {
+    climber.command(0.5, 0.0, t);
+    climber.step_to(t += 0.05);
+  }
+  const double phi = 20 * M_PI / 180;
+  EXPECT_NEAR(climber.state().v_projected_m_s, 0.5 * std::cos(phi) * (1 - phi), 1e-6);
+}
+
 TEST(Kinematics, DeadmanBrakesWithoutCommands) {
   const auto grid = grid_from([](double, double) { return 0.0; });
   const terrain::SurfaceMapper mapper(grid);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 
 #include "geometry_msgs/msg/twist.hpp"
 #include "nav_msgs/msg/odometry.hpp"
@@ -142,6 +143,40 @@ TEST(TerrainSimComponent, StartOnABoulderAndUnreadableHeightmapsAreErrors) {
   } catch (const rtgnav::terrain::HeightmapError& error) {
     EXPECT_NE(std::string(error.what()).find("/nonexistent/map.pgm"), std::string::npos) << error.what();
   }
+}
+
+TEST(TerrainSimComponent, ReadsAScenarioFileAndRejectsItsTypos) {
+  const std::string path = "/tmp/rtgnav_sim_scenario_" + std::to_string(getpid()) + ".yaml";
+  std::ofstream(path) << "scenario: {name: test, seed: 7}\n"
+                         "terrain:\n"
+                         "  size_m: [20, 20]\n"
+                         "  resolution_m: 0.2\n"
+                         "  hills: {count: 0}\n  craters: {count: 0}\n  rocks: {count: 0}\n"
+                         "  roughness: {amplitude_m: 0.0}\n"
+                         "  heightmap: null\n"
+                         "rover: {mass_kg: 150.0}\n"
+                         "power: {base_w: 90.0}\n"
+                         "mission:\n  start: {x_m: 8.0, y_m: 9.0, yaw_rad: 0.0}\n  goal: {x_m: 15.0, y_m: 15.0}\n"
+                         "sim: {mismatch: {resistance_pct: 0.0}, lidar: {channels: 2, horizontal_samples: 8}}\n";
+  ComponentFixture fixture(kComponent, {.parameters = {{"scenario_file", path}}});
+  auto& odom = fixture.record<nav_msgs::msg::Odometry>("/odom");
+  auto& power = fixture.record<rtgnav_msgs::msg::PowerSample>("/power/measured");
+  ASSERT_TRUE(odom.wait_for(1, 1s));
+  EXPECT_DOUBLE_EQ(odom.last()->pose().pose().position().x(), 8.0);
+  EXPECT_DOUBLE_EQ(odom.last()->pose().pose().position().y(), 9.0);
+  ASSERT_TRUE(power.wait_for(1, 1s));
+  EXPECT_DOUBLE_EQ(power.last()->consumed_w(), 90.0) << "the scenario's power: section";
+  EXPECT_EQ(fixture.component().get_parameter_as<int64_t>("scenario.seed"), 7);
+
+  std::ofstream(path) << "terrain:\n  size_m: [20, 20]\n  hils: {count: 2}\n";
+  try {
+    ComponentFixture typo(kComponent, {.parameters = {{"scenario_file", path}}});
+    FAIL() << "an unknown key must be an error";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find(path + ":3: unknown key 'terrain.hils.count'"), std::string::npos)
+        << error.what();
+  }
+  std::remove(path.c_str());
 }
 
 }  // namespace

@@ -39,6 +39,11 @@ struct ParameterFileEntry {
 // parameter without a value, an empty, mixed-type or nested sequence.
 std::vector<ParameterFileEntry> load_parameter_file(const std::string& path);
 
+// A YAML file that is itself a parameter map, such as a scenario file: nested maps
+// flatten to dotted names ("terrain.craters.count"), null values are left out (they mean
+// "the default"), node_pattern is empty. Errors as load_parameter_file's.
+std::vector<ParameterFileEntry> load_flat_yaml_file(const std::string& path);
+
 // Does a node pattern of a parameters file match a fully qualified node name?
 // "/**" matches every node; "**" any number of tokens (zero included: "/**/node" matches
 // "/node"); "*" exactly one token, or inside a token any run of characters ("/cam*").

@@ -5,6 +5,7 @@
 // as a unicycle over each step, and sits on the terrain with the attitude of the surface
 // under its footprint (rtgnav_terrain's SurfaceMapper). Commanded speeds are limited in
 // magnitude and rate; with no command for command_timeout_s it brakes to a stop (a deadman).
+// Optionally it slips when climbing and drifts sideways, downhill, on a cross slope.
 #pragma once
 
 #include <Eigen/Core>
@@ -22,6 +23,7 @@ struct KinematicsLimits {
   double omegadot_max_rad_s2 = 1.0;  // rate limit of omega_B
   double command_timeout_s = 0.5;    // deadman
   double slip_per_radian = 0.0;      // slip ratio = slip_per_radian * max(phi, 0) (climbing), capped at 0.9
+  double drift_per_radian = 0.0;     // sideways slide downhill on a cross slope: speed * this * roll
 };
 
 struct RoverState {
