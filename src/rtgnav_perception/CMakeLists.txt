@@ -35,15 +35,9 @@ rtgnav_register_components(TARGET rtgnav_perception_components CLASSES rtgnav_pe
 rtgnav_add_component_executable(terrain_perception CLASS rtgnav_perception::TerrainPerceptionComponent
                                 TARGET rtgnav_perception_components)
 
-include(GNUInstallDirs)
-install(DIRECTORY include/ DESTINATION include)
-install(TARGETS rtgnav_perception rtgnav_perception_components EXPORT rtgnav_perceptionTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(EXPORT rtgnav_perceptionTargets NAMESPACE rtgnav_perception:: DESTINATION share/${PROJECT_NAME}/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/rtgnav_perceptionConfig.cmake"
-  "include(CMakeFindDependencyMacro)\nfind_dependency(rtgnav_terrain)\n"
-  "include(\"\${CMAKE_CURRENT_LIST_DIR}/rtgnav_perceptionTargets.cmake\")\n")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/rtgnav_perceptionConfig.cmake" DESTINATION share/${PROJECT_NAME}/cmake)
-install(FILES package.xml DESTINATION share/${PROJECT_NAME})
+find_package(rtgnav_cmake REQUIRED)
+rtgnav_install_library(TARGETS rtgnav_perception rtgnav_perception_components
+  DEPENDENCIES rtgnav_terrain rtgnav_core rtgnav_msgs sensor_msgs nav_msgs std_msgs)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -34,17 +34,8 @@ rtgnav_register_components(TARGET rtgnav_power_components CLASSES rtgnav_power::
 rtgnav_add_component_executable(power_budget CLASS rtgnav_power::PowerBudgetComponent
                                 TARGET rtgnav_power_components)
 
-include(GNUInstallDirs)
-install(DIRECTORY include/ DESTINATION include)
-install(TARGETS rtgnav_power rtgnav_power_components EXPORT rtgnav_powerTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(EXPORT rtgnav_powerTargets NAMESPACE rtgnav_power:: DESTINATION share/${PROJECT_NAME}/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/rtgnav_powerConfig.cmake"
-  "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3)\nfind_dependency(rtgnav_core)\n"
-  "find_dependency(rtgnav_msgs)\nfind_dependency(nav_msgs)\n"
-  "include(\"\${CMAKE_CURRENT_LIST_DIR}/rtgnav_powerTargets.cmake\")\n")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/rtgnav_powerConfig.cmake" DESTINATION share/${PROJECT_NAME}/cmake)
-install(FILES package.xml DESTINATION share/${PROJECT_NAME})
+find_package(rtgnav_cmake REQUIRED)
+rtgnav_install_library(TARGETS rtgnav_power rtgnav_power_components DEPENDENCIES Eigen3 rtgnav_core rtgnav_msgs nav_msgs)
 
 include(CTest)
 if(BUILD_TESTING)

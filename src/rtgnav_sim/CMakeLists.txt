@@ -27,15 +27,9 @@ target_link_libraries(rtgnav_sim_components PUBLIC rtgnav_sim rtgnav_core::rtgna
 rtgnav_register_components(TARGET rtgnav_sim_components CLASSES rtgnav_sim::TerrainSimComponent)
 rtgnav_add_component_executable(terrain_sim CLASS rtgnav_sim::TerrainSimComponent TARGET rtgnav_sim_components)
 
-include(GNUInstallDirs)
-install(DIRECTORY include/ DESTINATION include)
-install(TARGETS rtgnav_sim rtgnav_sim_components EXPORT rtgnav_simTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(EXPORT rtgnav_simTargets NAMESPACE rtgnav_sim:: DESTINATION share/${PROJECT_NAME}/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/rtgnav_simConfig.cmake"
-  "include(CMakeFindDependencyMacro)\nfind_dependency(rtgnav_terrain)\nfind_dependency(rtgnav_power)\n"
-  "include(\"\${CMAKE_CURRENT_LIST_DIR}/rtgnav_simTargets.cmake\")\n")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/rtgnav_simConfig.cmake" DESTINATION share/${PROJECT_NAME}/cmake)
-install(FILES package.xml DESTINATION share/${PROJECT_NAME})
+find_package(rtgnav_cmake REQUIRED)
+rtgnav_install_library(TARGETS rtgnav_sim rtgnav_sim_components
+  DEPENDENCIES rtgnav_terrain rtgnav_power rtgnav_core rtgnav_msgs geometry_msgs nav_msgs sensor_msgs rosgraph_msgs)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -18,15 +18,8 @@ target_include_directories(rtgnav_terrain PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(rtgnav_terrain PUBLIC Eigen3::Eigen PRIVATE PNG::PNG)
 
-include(GNUInstallDirs)
-install(DIRECTORY include/ DESTINATION include)
-install(TARGETS rtgnav_terrain EXPORT rtgnav_terrainTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(EXPORT rtgnav_terrainTargets NAMESPACE rtgnav_terrain:: DESTINATION share/${PROJECT_NAME}/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/rtgnav_terrainConfig.cmake"
-  "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3)\n"
-  "include(\"\${CMAKE_CURRENT_LIST_DIR}/rtgnav_terrainTargets.cmake\")\n")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/rtgnav_terrainConfig.cmake" DESTINATION share/${PROJECT_NAME}/cmake)
-install(FILES package.xml DESTINATION share/${PROJECT_NAME})
+find_package(rtgnav_cmake REQUIRED)
+rtgnav_install_library(TARGETS rtgnav_terrain DEPENDENCIES Eigen3)
 
 include(CTest)
 if(BUILD_TESTING)

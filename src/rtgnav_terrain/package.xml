@@ -8,6 +8,7 @@
   <license>Apache-2.0</license>
 
   <buildtool_depend>cmake</buildtool_depend>
+  <buildtool_depend>rtgnav_cmake</buildtool_depend>
   <depend>libeigen3-dev</depend>
   <depend>libpng-dev</depend>
   <test_depend>libgtest-dev</test_depend>

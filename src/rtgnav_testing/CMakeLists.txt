@@ -14,16 +14,8 @@ target_include_directories(rtgnav_testing PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(rtgnav_testing PUBLIC rtgnav_core::rtgnav_core GTest::gtest)
 
-include(GNUInstallDirs)
-install(DIRECTORY include/ DESTINATION include)
-install(TARGETS rtgnav_testing EXPORT rtgnav_testingTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(EXPORT rtgnav_testingTargets NAMESPACE rtgnav_testing:: DESTINATION share/${PROJECT_NAME}/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/rtgnav_testingConfig.cmake"
-  "include(CMakeFindDependencyMacro)\n"
-  "find_dependency(rtgnav_core)\nfind_dependency(GTest)\n"
-  "include(\"\${CMAKE_CURRENT_LIST_DIR}/rtgnav_testingTargets.cmake\")\n")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/rtgnav_testingConfig.cmake" DESTINATION share/${PROJECT_NAME}/cmake)
-install(FILES package.xml DESTINATION share/${PROJECT_NAME})
+find_package(rtgnav_cmake REQUIRED)
+rtgnav_install_library(TARGETS rtgnav_testing DEPENDENCIES rtgnav_core GTest)
 
 include(CTest)
 if(BUILD_TESTING)
