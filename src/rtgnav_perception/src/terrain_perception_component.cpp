@@ -144,7 +144,8 @@ class TerrainPerceptionComponent : public Node {
     message->info(info);
     const std::pair<const char*, const char*> layers[] = {
         {terrain::TerrainGrid::kElevation, "m"}, {perception::kSlope, "rad"}, {perception::kRoughness, "m"},
-        {perception::kStep, "m"}, {perception::kTraversability, "1"}, {perception::kObserved, "1"}};
+        {perception::kStep, "m"}, {perception::kTraversability, "1"}, {perception::kObserved, "1"},
+        {perception::kNormalX, "1"}, {perception::kNormalY, "1"}};
     for (const auto& [name, unit] : layers) {
       rtgnav_msgs::msg::TerrainLayer layer;
       layer.name(name);

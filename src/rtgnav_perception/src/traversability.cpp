@@ -10,7 +10,7 @@ namespace rtgnav::perception {
 namespace {
 
 void ensure_layers(terrain::TerrainGrid& grid) {
-  for (const char* name : {kSlope, kRoughness, kStep, kTraversability}) {
+  for (const char* name : {kSlope, kRoughness, kStep, kTraversability, kNormalX, kNormalY}) {
     if (!grid.has_layer(name)) grid.add_layer(name, std::numeric_limits<float>::quiet_NaN());
   }
 }
@@ -33,9 +33,9 @@ void for_cells(const terrain::TerrainGrid& grid, Eigen::Vector2i min_cell, Eigen
 struct Layers {
   explicit Layers(terrain::TerrainGrid& grid)
       : z(grid.elevation()), slope(grid.layer(kSlope)), roughness(grid.layer(kRoughness)), step(grid.layer(kStep)),
-        traversable(grid.layer(kTraversability)) {}
+        traversable(grid.layer(kTraversability)), normal_x(grid.layer(kNormalX)), normal_y(grid.layer(kNormalY)) {}
   const terrain::Layer& z;
-  terrain::Layer &slope, &roughness, &step, &traversable;
+  terrain::Layer &slope, &roughness, &step, &traversable, &normal_x, &normal_y;
 };
 
 void evaluate_cell(const terrain::TerrainGrid& grid, Layers& layers, const TraversabilityConfig& config, int row,
@@ -45,6 +45,8 @@ void evaluate_cell(const terrain::TerrainGrid& grid, Layers& layers, const Trave
   terrain::Layer& roughness = layers.roughness;
   terrain::Layer& step = layers.step;
   terrain::Layer& traversable = layers.traversable;
+  terrain::Layer& normal_x = layers.normal_x;
+  terrain::Layer& normal_y = layers.normal_y;
   const int cols = int(grid.cols()), rows = int(grid.rows());
   const int reach = window_reach(grid, config);
   const double res = grid.resolution_m();
@@ -70,6 +72,7 @@ void evaluate_cell(const terrain::TerrainGrid& grid, Layers& layers, const Trave
   }
   if (known < config.min_cells_for_fit) {
     slope(row, col) = roughness(row, col) = step(row, col) = traversable(row, col) = nan;
+    normal_x(row, col) = normal_y(row, col) = nan;
     return;
   }
   const Eigen::Vector3d plane = normal_matrix.ldlt().solve(rhs);
@@ -88,6 +91,9 @@ void evaluate_cell(const terrain::TerrainGrid& grid, Layers& layers, const Trave
     }
   }
   const double slope_rad = std::atan(std::hypot(plane[1], plane[2]));
+  const double normal_norm = std::sqrt(1 + plane[1] * plane[1] + plane[2] * plane[2]);  // n = (-b, -c, 1) / |.|
+  normal_x(row, col) = float(-plane[1] / normal_norm);
+  normal_y(row, col) = float(-plane[2] / normal_norm);
   const double rms = std::sqrt(residual_sq / known);
   const double step_m = highest - lowest;
   slope(row, col) = float(slope_rad);

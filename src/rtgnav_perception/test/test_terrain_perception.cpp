@@ -120,6 +120,21 @@ TEST(TerrainPerception, FifteenDegreePlaneGivesFifteenDegreesOfSlope) {
   }
   ASSERT_GT(count, 200);
   EXPECT_NEAR(sum / count * 180 / M_PI, 15.0, 1.0);
+  // The normal of z = tan(15 deg) x, (-sin 15 deg, 0, cos 15 deg), averaged over the same cells.
+  double normal_x = 0, normal_y = 0;
+  int normals = 0;
+  for (size_t row = 0; row < map.rows(); ++row) {
+    for (size_t col = 0; col < map.cols(); ++col) {
+      const Eigen::Vector2d p = map.node_position(col, row);
+      const float nx = map.layer(perception::kNormalX)(row, col);
+      if (std::isnan(nx) || (p - Eigen::Vector2d(15, 15)).norm() > 6) continue;
+      normal_x += nx;
+      normal_y += map.layer(perception::kNormalY)(row, col);
+      ++normals;
+    }
+  }
+  EXPECT_NEAR(normal_x / normals, -std::sin(15 * M_PI / 180), 0.02);
+  EXPECT_NEAR(normal_y / normals, 0.0, 0.02);
 }
 
 TEST(TerrainPerception, BoulderAboveClearanceIsAHardObstacleAndUnseenIsUnknown) {

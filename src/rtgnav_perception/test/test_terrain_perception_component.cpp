@@ -78,7 +78,7 @@ TEST(TerrainPerceptionComponent, BuildsTheTerrainMapFromCloudsAndOdometry) {
   fixture.publish("/points", scan.cloud, rtgnav::SensorDataQoS());
   ASSERT_TRUE(map.wait_until([](const rtgnav_msgs::msg::TerrainMap& m) { return m.map_version() >= 1; }, 2s));
   const auto& m = *map.last();
-  ASSERT_EQ(m.layers().size(), 6u);
+  ASSERT_EQ(m.layers().size(), 8u);
   EXPECT_EQ(m.layers()[0].name(), "elevation");
   EXPECT_EQ(m.info().width(), 150u);
   EXPECT_FLOAT_EQ(m.info().resolution(), 0.2f);

@@ -28,6 +28,8 @@ inline constexpr const char* kRoughness = "roughness";
 inline constexpr const char* kStep = "step";
 inline constexpr const char* kTraversability = "traversability";
 inline constexpr const char* kObserved = "observed";
+inline constexpr const char* kNormalX = "normal_x";  // the fitted surface normal's x and y (z = sqrt(1 - x^2 - y^2))
+inline constexpr const char* kNormalY = "normal_y";
 
 // Adds the layers if missing and recomputes them for cells in [min, max] (inclusive node
 // indices, clamped to the grid). Elevation NaN = unknown.

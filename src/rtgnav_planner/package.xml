@@ -1,0 +1,20 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>rtgnav_planner</name>
+  <version>0.1.0</version>
+  <description>The energy-constrained SE(2) trajectory planner: A* front end with energy and risk costs, minimum-jerk piecewise-quintic trajectories (back end, component and CLI to come).</description>
+  <maintainer email="dev@rtgnav.invalid">rtgnav developers</maintainer>
+  <license>Apache-2.0</license>
+
+  <buildtool_depend>cmake</buildtool_depend>
+  <buildtool_depend>rtgnav_cmake</buildtool_depend>
+  <depend>rtgnav_terrain</depend>
+  <depend>rtgnav_power</depend>
+  <depend>libeigen3-dev</depend>
+  <test_depend>libgtest-dev</test_depend>
+
+  <export>
+    <build_type>cmake</build_type>
+  </export>
+</package>

@@ -1,0 +1,152 @@
+// The planner's front end (A* with energy and risk) and its trajectory representation
+// (minimum-jerk piecewise quintics).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "rtgnav_planner/path_search.hpp"
+#include "rtgnav_planner/quintic_spline.hpp"
+
+using namespace rtgnav;
+using planner::BoundaryState;
+using planner::QuinticSpline;
+
+namespace {
+
+TEST(QuinticSpline, RestToRestSinglePieceIsTheClassicMinimumJerkCurve) {
+  BoundaryState<2> start, end;
+  end.position = {4.0, -2.0};
+  const auto spline = QuinticSpline<2>::minimum_jerk(start, end, {}, {2.0});
+  for (double t = 0; t <= 2.0; t += 0.1) {
+    const double s = t / 2.0;
+    const Eigen::Vector2d expected = end.position * (10 * s * s * s - 15 * s * s * s * s + 6 * std::pow(s, 5));
+    EXPECT_LT((spline.position(t) - expected).norm(), 1e-12) << t;
+  }
+}
+
+TEST(QuinticSpline, MeetsBoundaryStatesAndWaypointsContinuousToTheFourthDerivative) {
+  BoundaryState<3> start, end;
+  start.position = {0, 0, 0.1};
+  start.velocity = {0.3, 0.1, 0};
+  start.acceleration = {0.05, -0.02, 0.01};
+  end.position = {10, 4, 1.2};
+  end.velocity = {0.2, 0, 0};
+  const std::vector<Eigen::Vector3d> waypoints = {{2, 1, 0.3}, {5, 3, 0.5}, {8, 3.5, 1.0}};
+  const std::vector<double> durations = {3.0, 4.0, 3.5, 2.5};
+  const auto spline = QuinticSpline<3>::minimum_jerk(start, end, waypoints, durations);
+  EXPECT_LT((spline.position(0) - start.position).norm(), 1e-10);
+  EXPECT_LT((spline.velocity(0) - start.velocity).norm(), 1e-10);
+  EXPECT_LT((spline.acceleration(0) - start.acceleration).norm(), 1e-10);
+  const double T = spline.duration();
+  EXPECT_DOUBLE_EQ(T, 13.0);
+  EXPECT_LT((spline.position(T) - end.position).norm(), 1e-10);
+  EXPECT_LT((spline.velocity(T) - end.velocity).norm(), 1e-10);
+  EXPECT_LT((spline.acceleration(T) - end.acceleration).norm(), 1e-10);
+  double joint = 0;
+  for (size_t j = 0; j + 1 < durations.size(); ++j) {
+    joint += durations[j];
+    EXPECT_LT((spline.position(joint) - waypoints[j]).norm(), 1e-10) << "waypoint " << j;
+    for (int order = 0; order <= 4; ++order) {
+      // Just before and after the joint, the same value: continuous in this derivative.
+      const double h = 1e-7;
+      const double gap = (spline.derivative(joint - h, order) - spline.derivative(joint + h, order)).norm();
+      EXPECT_LT(gap, 1e-4) << "joint " << j << " derivative " << order;
+    }
+  }
+}
+
+TEST(QuinticSpline, JerkCostIsTheIntegralOfSquaredJerk) {
+  BoundaryState<2> start, end;
+  end.position = {6, 2};
+  end.velocity = {0.5, 0};
+  const auto spline = QuinticSpline<2>::minimum_jerk(start, end, {{2, 2}, {4, 1}}, {2.0, 3.0, 2.5});
+  // Simpson's rule with many panels on each piece (jerk^2 is a quartic: exact up to rounding).
+  double numeric = 0, begin = 0;
+  for (double T : spline.durations()) {
+    const int panels = 100;
+    const double h = T / panels;
+    for (int k = 0; k <= panels; ++k) {
+      const double weight = (k == 0 || k == panels) ? 1 : (k % 2 ? 4 : 2);
+      // Sample just inside the piece so a joint belongs to the piece being integrated.
+      const double t = begin + std::clamp(k * h, 1e-12, T - 1e-12);
+      numeric += weight * spline.jerk(t).squaredNorm() * h / 3;
+    }
+    begin += T;
+  }
+  EXPECT_NEAR(spline.jerk_cost(), numeric, 1e-6 * numeric);
+}
+
+TEST(QuinticSpline, BadDurationsAreErrors) {
+  BoundaryState<1> start, end;
+  EXPECT_THROW(QuinticSpline<1>::minimum_jerk(start, end, {}, {0.0}), std::invalid_argument);
+  EXPECT_THROW(QuinticSpline<1>::minimum_jerk(start, end, {}, {1.0, 2.0}), std::invalid_argument);
+}
+
+terrain::TerrainGrid field(const std::function<double(double, double)>& height,
+                           const std::function<float(double, double)>& traversable) {
+  terrain::TerrainGrid map = terrain::TerrainGrid::covering({0, 0}, {30, 30}, 0.2);
+  terrain::Layer& t = map.add_layer("traversability", 1.0f);
+  for (size_t row = 0; row < map.rows(); ++row) {
+    for (size_t col = 0; col < map.cols(); ++col) {
+      const Eigen::Vector2d p = map.node_position(col, row);
+      map.height_at_node(col, row) = float(height(p.x(), p.y()));
+      t(Eigen::Index(row), Eigen::Index(col)) = traversable(p.x(), p.y());
+    }
+  }
+  return map;
+}
+
+const auto flat = [](double, double) { return 0.0; };
+const auto open_field = [](double, double) { return 1.0f; };
+
+TEST(PathSearch, StraightAcrossOpenFlatGround) {
+  const auto map = field(flat, open_field);
+  const auto path = planner::search_path(map, {}, {2, 2}, {26, 20});
+  const double straight = std::hypot(24, 18);
+  EXPECT_GE(path.length_m, straight - 1e-9);
+  EXPECT_LT(path.length_m, straight * 1.09) << "8-connected grid: at most ~8 % longer";
+  EXPECT_EQ(path.points.front(), Eigen::Vector2d(2, 2));
+  EXPECT_EQ(path.points.back(), Eigen::Vector2d(26, 20));
+}
+
+TEST(PathSearch, GoesAroundAHillWhenTheDetourIsCheap) {
+  // A 3 m hill of radius 5 m between start and goal.
+  const auto hill = [](double x, double y) { return 3.0 * std::max(0.0, 1 - std::hypot(x - 15, y - 15) / 5); };
+  const auto map = field(hill, open_field);
+  const auto energy_aware = planner::search_path(map, {}, {3, 15}, {27, 15});
+  planner::PathSearchConfig shortest;
+  shortest.energy_weight = 0;
+  const auto distance_only = planner::search_path(map, {}, {3, 15}, {27, 15}, shortest);
+  EXPECT_GT(distance_only.climb_m, 2.5) << "straight over the top";
+  EXPECT_LT(energy_aware.climb_m, 0.5) << "around it";
+  EXPECT_LT(energy_aware.length_m, distance_only.length_m * 1.25) << "for a modest detour";
+}
+
+TEST(PathSearch, ErrorsNameTheCause) {
+  // A wall at x = 15 with no gap.
+  const auto walled = field(flat, [](double x, double) { return std::abs(x - 15) < 0.3 ? 0.0f : 1.0f; });
+  auto expect_error = [&](const terrain::TerrainGrid& map, Eigen::Vector2d start, Eigen::Vector2d goal,
+                          const std::string& fragment) {
+    try {
+      planner::search_path(map, {}, start, goal);
+      FAIL() << "expected: " << fragment;
+    } catch (const planner::PlanningError& error) {
+      EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos) << error.what();
+    }
+  };
+  expect_error(walled, {5, 5}, {25, 5}, "is unreachable");
+  expect_error(walled, {5, 5}, {15, 5}, "is in an obstacle");
+  expect_error(walled, {5, 5}, {45, 5}, "is off the map");
+  expect_error(terrain::TerrainGrid::covering({0, 0}, {5, 5}, 1.0), {1, 1}, {2, 2}, "the terrain map is empty");
+}
+
+TEST(PathSearch, ResampledWaypointsAreEvenlySpaced) {
+  const std::vector<Eigen::Vector2d> polyline = {{0, 0}, {3, 0}, {3, 4}};
+  const auto points = planner::resample_path(polyline, 1.0);
+  ASSERT_EQ(points.size(), 8u);  // 7 m of polyline: start, 6 inner points, goal
+  for (size_t i = 1; i < points.size(); ++i) EXPECT_NEAR((points[i] - points[i - 1]).norm(), 1.0, 0.3);
+  EXPECT_EQ(points.back(), Eigen::Vector2d(3, 4));
+}
+
+}  // namespace
