@@ -20,10 +20,27 @@ double monomial_derivative(int n, int k, double t) {
 
 }  // namespace
 
+// One condition row of the system: on `piece` at local time 0 or T, the `order`-th
+// derivative, with a sign (joint continuity rows subtract the right piece's value).
+struct ConditionTerm {
+  size_t piece;
+  bool at_end;
+  int order;
+  double sign;
+};
+
 template <int Dim>
-QuinticSpline<Dim> QuinticSpline<Dim>::minimum_jerk(const BoundaryState<Dim>& start, const BoundaryState<Dim>& end,
-                                                    const std::vector<Vector>& inner_waypoints,
-                                                    const std::vector<double>& durations) {
+struct MinimumJerkSystem<Dim>::Solver {
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  std::vector<std::vector<ConditionTerm>> rows;  // the terms of each row
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> waypoint_rows;  // left and right rows of each inner waypoint
+};
+
+template <int Dim>
+MinimumJerkSystem<Dim>::MinimumJerkSystem(const BoundaryState<Dim>& start, const BoundaryState<Dim>& end,
+                                          const std::vector<Vector>& inner_waypoints,
+                                          const std::vector<double>& durations)
+    : solver_(std::make_unique<Solver>()) {
   const size_t pieces = durations.size();
   if (pieces == 0 || inner_waypoints.size() + 1 != pieces) {
     throw std::invalid_argument("quintic spline: " + std::to_string(durations.size()) + " durations need " +
@@ -38,51 +55,86 @@ QuinticSpline<Dim> QuinticSpline<Dim>::minimum_jerk(const BoundaryState<Dim>& st
   }
   // Unknowns: piece i's coefficients c_{i,0..5} at rows 6i..6i+5; one right-hand side per dimension.
   const Eigen::Index n = Eigen::Index(6 * pieces);
-  std::vector<Eigen::Triplet<double>> entries;
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, Dim);
-  Eigen::Index row = 0;
-  auto add_condition = [&](size_t piece, double t, int order, double sign) {
-    for (int k = 0; k < 6; ++k) {
-      const double value = monomial_derivative(k, order, t);
-      if (value != 0.0) entries.emplace_back(row, Eigen::Index(6 * piece + k), sign * value);
-    }
+  auto& rows = solver_->rows;
+  auto add_row = [&](std::vector<ConditionTerm> terms, const Vector& value) {
+    rhs.row(Eigen::Index(rows.size())) = value.transpose();
+    rows.push_back(std::move(terms));
   };
+  const Vector zero = Vector::Zero();
   const Vector* start_states[3] = {&start.position, &start.velocity, &start.acceleration};
-  for (int order = 0; order < 3; ++order, ++row) {
-    add_condition(0, 0.0, order, 1.0);
-    rhs.row(row) = start_states[order]->transpose();
-  }
-  for (size_t joint = 0; joint + 1 < pieces; ++joint, ++row) {
-    add_condition(joint, durations[joint], 0, 1.0);  // the waypoint, from the left
-    rhs.row(row) = inner_waypoints[joint].transpose();
-    ++row;
-    add_condition(joint + 1, 0.0, 0, 1.0);  // and from the right
-    rhs.row(row) = inner_waypoints[joint].transpose();
-    for (int order = 1; order <= 4; ++order) {  // continuity of derivatives 1..4
-      ++row;
-      add_condition(joint, durations[joint], order, 1.0);
-      add_condition(joint + 1, 0.0, order, -1.0);
+  for (int order = 0; order < 3; ++order) add_row({{0, false, order, 1.0}}, *start_states[order]);
+  for (size_t joint = 0; joint + 1 < pieces; ++joint) {
+    const Eigen::Index left = Eigen::Index(rows.size());
+    add_row({{joint, true, 0, 1.0}}, inner_waypoints[joint]);        // the waypoint, from the left
+    add_row({{joint + 1, false, 0, 1.0}}, inner_waypoints[joint]);   // and from the right
+    solver_->waypoint_rows.emplace_back(left, left + 1);
+    for (int order = 1; order <= 4; ++order) {                        // continuity of derivatives 1..4
+      add_row({{joint, true, order, 1.0}, {joint + 1, false, order, -1.0}}, zero);
     }
   }
   const Vector* end_states[3] = {&end.position, &end.velocity, &end.acceleration};
-  for (int order = 0; order < 3; ++order, ++row) {
-    add_condition(pieces - 1, durations.back(), order, 1.0);
-    rhs.row(row) = end_states[order]->transpose();
+  for (int order = 0; order < 3; ++order) add_row({{pieces - 1, true, order, 1.0}}, *end_states[order]);
+
+  std::vector<Eigen::Triplet<double>> entries;
+  for (size_t r = 0; r < rows.size(); ++r) {
+    for (const ConditionTerm& term : rows[r]) {
+      const double t = term.at_end ? durations[term.piece] : 0.0;
+      for (int k = term.order; k < 6; ++k) {
+        entries.emplace_back(Eigen::Index(r), Eigen::Index(6 * term.piece + k),
+                             term.sign * monomial_derivative(k, term.order, t));
+      }
+    }
   }
   Eigen::SparseMatrix<double> system(n, n);
   system.setFromTriplets(entries.begin(), entries.end());
-  // The system is banded (each condition touches at most two neighbouring pieces); a
-  // sparse LU factorises it in O(N).
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
-  solver.compute(system);
-  if (solver.info() != Eigen::Success) throw std::runtime_error("quintic spline: singular boundary system");
-  const Eigen::MatrixXd solution = solver.solve(rhs);
+  // Banded (each row touches at most two neighbouring pieces): sparse LU is O(N).
+  solver_->lu.compute(system);
+  if (solver_->lu.info() != Eigen::Success) throw std::runtime_error("quintic spline: singular boundary system");
+  const Eigen::MatrixXd solution = solver_->lu.solve(rhs);
+  spline_.durations_ = durations;
+  spline_.coefficients_.resize(pieces);
+  for (size_t i = 0; i < pieces; ++i) spline_.coefficients_[i] = solution.block(Eigen::Index(6 * i), 0, 6, Dim);
+}
 
-  QuinticSpline spline;
-  spline.durations_ = durations;
-  spline.coefficients_.resize(pieces);
-  for (size_t i = 0; i < pieces; ++i) spline.coefficients_[i] = solution.block(Eigen::Index(6 * i), 0, 6, Dim);
-  return spline;
+template <int Dim>
+MinimumJerkSystem<Dim>::~MinimumJerkSystem() = default;
+template <int Dim>
+MinimumJerkSystem<Dim>::MinimumJerkSystem(MinimumJerkSystem&&) noexcept = default;
+
+template <int Dim>
+void MinimumJerkSystem<Dim>::backpropagate(const std::vector<Coefficients>& cost_gradient,
+                                           std::vector<Vector>* waypoint_gradient,
+                                           std::vector<double>* duration_gradient) const {
+  const size_t pieces = spline_.durations_.size();
+  Eigen::MatrixXd g(Eigen::Index(6 * pieces), Dim);
+  for (size_t i = 0; i < pieces; ++i) g.block(Eigen::Index(6 * i), 0, 6, Dim) = cost_gradient[i];
+  const Eigen::MatrixXd lambda = solver_->lu.transpose().solve(g);  // dJ/db
+  waypoint_gradient->assign(pieces - 1, Vector::Zero());
+  for (size_t j = 0; j + 1 < pieces; ++j) {
+    const auto [left, right] = solver_->waypoint_rows[j];
+    (*waypoint_gradient)[j] = (lambda.row(left) + lambda.row(right)).transpose();
+  }
+  duration_gradient->assign(pieces, 0.0);
+  for (size_t r = 0; r < solver_->rows.size(); ++r) {
+    for (const ConditionTerm& term : solver_->rows[r]) {
+      if (!term.at_end) continue;  // only conditions at t = T_i move with T_i
+      const double T = spline_.durations_[term.piece];
+      // d/dT of this row's value: the next derivative of the piece at T.
+      Vector row_derivative = Vector::Zero();
+      for (int k = term.order + 1; k < 6; ++k) {
+        row_derivative += monomial_derivative(k, term.order + 1, T) * spline_.coefficients_[term.piece].row(k).transpose();
+      }
+      (*duration_gradient)[term.piece] -= term.sign * lambda.row(Eigen::Index(r)).dot(row_derivative.transpose());
+    }
+  }
+}
+
+template <int Dim>
+QuinticSpline<Dim> QuinticSpline<Dim>::minimum_jerk(const BoundaryState<Dim>& start, const BoundaryState<Dim>& end,
+                                                    const std::vector<Vector>& inner_waypoints,
+                                                    const std::vector<double>& durations) {
+  return MinimumJerkSystem<Dim>(start, end, inner_waypoints, durations).spline();
 }
 
 template <int Dim>
@@ -121,8 +173,33 @@ double QuinticSpline<Dim>::jerk_cost() const {
   return total;
 }
 
+template <int Dim>
+void QuinticSpline<Dim>::jerk_cost_gradient(std::vector<Coefficients>* coefficient_gradient,
+                                           std::vector<double>* duration_gradient) const {
+  coefficient_gradient->assign(durations_.size(), Coefficients::Zero());
+  duration_gradient->assign(durations_.size(), 0.0);
+  for (size_t i = 0; i < durations_.size(); ++i) {
+    const double T = durations_[i], T2 = T * T, T3 = T2 * T, T4 = T3 * T, T5 = T4 * T;
+    const auto& c = coefficients_[i];
+    for (int d = 0; d < Dim; ++d) {
+      // With j(t) = 6 c3 + 24 c4 t + 60 c5 t^2: dE/dc_k = 2 int j dj/dc_k.
+      const double int_j = 6 * c(3, d) * T + 12 * c(4, d) * T2 + 20 * c(5, d) * T3;
+      const double int_jt = 3 * c(3, d) * T2 + 8 * c(4, d) * T3 + 15 * c(5, d) * T4;
+      const double int_jt2 = 2 * c(3, d) * T3 + 6 * c(4, d) * T4 + 12 * c(5, d) * T5;
+      (*coefficient_gradient)[i](3, d) = 12 * int_j;
+      (*coefficient_gradient)[i](4, d) = 48 * int_jt;
+      (*coefficient_gradient)[i](5, d) = 120 * int_jt2;
+      const double j_end = 6 * c(3, d) + 24 * c(4, d) * T + 60 * c(5, d) * T2;
+      (*duration_gradient)[i] += j_end * j_end;  // the integrand at the upper limit
+    }
+  }
+}
+
 template class QuinticSpline<1>;
 template class QuinticSpline<2>;
 template class QuinticSpline<3>;
+template class MinimumJerkSystem<1>;
+template class MinimumJerkSystem<2>;
+template class MinimumJerkSystem<3>;
 
 }  // namespace rtgnav::planner

@@ -77,6 +77,44 @@ TEST(QuinticSpline, JerkCostIsTheIntegralOfSquaredJerk) {
   EXPECT_NEAR(spline.jerk_cost(), numeric, 1e-6 * numeric);
 }
 
+// The jerk cost as a function of the free variables (inner waypoints and durations),
+// differentiated through the system's adjoint, against central differences.
+TEST(MinimumJerkSystem, AdjointGradientMatchesCentralDifferences) {
+  planner::BoundaryState<2> start, end;
+  start.velocity = {0.4, 0.1};
+  end.position = {9, 3};
+  end.acceleration = {0.0, -0.05};
+  std::vector<Eigen::Vector2d> waypoints = {{2, 1.5}, {5, 1}, {7, 2.5}};
+  std::vector<double> durations = {3.0, 2.5, 3.5, 2.0};
+  auto cost = [&](const std::vector<Eigen::Vector2d>& q, const std::vector<double>& T) {
+    return QuinticSpline<2>::minimum_jerk(start, end, q, T).jerk_cost();
+  };
+  const planner::MinimumJerkSystem<2> system(start, end, waypoints, durations);
+  std::vector<QuinticSpline<2>::Coefficients> dc;
+  std::vector<double> dT_explicit, dT;
+  system.spline().jerk_cost_gradient(&dc, &dT_explicit);
+  std::vector<Eigen::Vector2d> dq;
+  system.backpropagate(dc, &dq, &dT);
+  const double h = 1e-6;
+  for (size_t j = 0; j < waypoints.size(); ++j) {
+    for (int d = 0; d < 2; ++d) {
+      auto plus = waypoints, minus = waypoints;
+      plus[j][d] += h;
+      minus[j][d] -= h;
+      const double numeric = (cost(plus, durations) - cost(minus, durations)) / (2 * h);
+      EXPECT_NEAR(dq[j][d], numeric, 1e-5 * std::max(1.0, std::abs(numeric))) << "waypoint " << j << " dim " << d;
+    }
+  }
+  for (size_t i = 0; i < durations.size(); ++i) {
+    auto plus = durations, minus = durations;
+    plus[i] += h;
+    minus[i] -= h;
+    const double numeric = (cost(waypoints, plus) - cost(waypoints, minus)) / (2 * h);
+    const double analytic = dT[i] + dT_explicit[i];
+    EXPECT_NEAR(analytic, numeric, 1e-5 * std::max(1.0, std::abs(numeric))) << "duration " << i;
+  }
+}
+
 TEST(QuinticSpline, BadDurationsAreErrors) {
   BoundaryState<1> start, end;
   EXPECT_THROW(QuinticSpline<1>::minimum_jerk(start, end, {}, {0.0}), std::invalid_argument);

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 namespace rtgnav::planner {
@@ -43,12 +44,42 @@ class QuinticSpline {
   Vector velocity(double t) const { return derivative(t, 1); }
   Vector acceleration(double t) const { return derivative(t, 2); }
   Vector jerk(double t) const { return derivative(t, 3); }
-  // Integral of |jerk|^2 over the whole curve, exactly (jerk is quadratic per piece).
+  // Integral of |jerk|^2 over the whole curve, exactly (jerk is quadratic per piece), and
+  // its gradient: with respect to each piece's coefficients, and explicitly (coefficients
+  // held) to each duration.
   double jerk_cost() const;
+  void jerk_cost_gradient(std::vector<Coefficients>* coefficient_gradient, std::vector<double>* duration_gradient) const;
 
  private:
+  template <int> friend class MinimumJerkSystem;
   std::vector<double> durations_;
   std::vector<Coefficients> coefficients_;
+};
+
+// The banded system behind minimum_jerk, kept so a cost of the coefficients can be
+// differentiated with respect to the waypoints and durations (MINCO's adjoint):
+// M(T) c = b(q)  =>  dJ/db = M^-T dJ/dc,  dJ/dq from b's waypoint rows,
+// dJ/dT_i = -(M^-T dJ/dc)^T (dM/dT_i) c.
+template <int Dim>
+class MinimumJerkSystem {
+ public:
+  using Vector = typename QuinticSpline<Dim>::Vector;
+  using Coefficients = typename QuinticSpline<Dim>::Coefficients;
+
+  MinimumJerkSystem(const BoundaryState<Dim>& start, const BoundaryState<Dim>& end,
+                    const std::vector<Vector>& inner_waypoints, const std::vector<double>& durations);
+  ~MinimumJerkSystem();
+  MinimumJerkSystem(MinimumJerkSystem&&) noexcept;
+
+  const QuinticSpline<Dim>& spline() const { return spline_; }
+  // dJ/dc of every piece in, dJ/dq of every inner waypoint and dJ/dT of every piece out.
+  void backpropagate(const std::vector<Coefficients>& cost_gradient, std::vector<Vector>* waypoint_gradient,
+                     std::vector<double>* duration_gradient) const;
+
+ private:
+  struct Solver;
+  std::unique_ptr<Solver> solver_;
+  QuinticSpline<Dim> spline_;
 };
 
 }  // namespace rtgnav::planner
