@@ -12,6 +12,7 @@
   <depend>rtgnav_terrain</depend>
   <depend>rtgnav_power</depend>
   <depend>libeigen3-dev</depend>
+  <depend>liblbfgs-dev</depend>
   <test_depend>libgtest-dev</test_depend>
 
   <export>

@@ -158,7 +158,7 @@ typename QuinticSpline<Dim>::Vector QuinticSpline<Dim>::derivative(double t, int
 }
 
 template <int Dim>
-double QuinticSpline<Dim>::jerk_cost() const {
+double QuinticSpline<Dim>::jerk_cost(const Vector& weights) const {
   // jerk(t) = 6 c3 + 24 c4 t + 60 c5 t^2: integrate |jerk|^2 in closed form per piece.
   double total = 0;
   for (size_t i = 0; i < durations_.size(); ++i) {
@@ -166,8 +166,8 @@ double QuinticSpline<Dim>::jerk_cost() const {
     const auto& c = coefficients_[i];
     for (int d = 0; d < Dim; ++d) {
       const double a = 6 * c(3, d), b = 24 * c(4, d), e = 60 * c(5, d);
-      total += a * a * T + a * b * T * T + (b * b + 2 * a * e) * T * T * T / 3 + b * e * T * T * T * T / 2 +
-               e * e * std::pow(T, 5) / 5;
+      total += weights[d] * (a * a * T + a * b * T * T + (b * b + 2 * a * e) * T * T * T / 3 +
+                             b * e * T * T * T * T / 2 + e * e * std::pow(T, 5) / 5);
     }
   }
   return total;
@@ -175,7 +175,7 @@ double QuinticSpline<Dim>::jerk_cost() const {
 
 template <int Dim>
 void QuinticSpline<Dim>::jerk_cost_gradient(std::vector<Coefficients>* coefficient_gradient,
-                                           std::vector<double>* duration_gradient) const {
+                                           std::vector<double>* duration_gradient, const Vector& weights) const {
   coefficient_gradient->assign(durations_.size(), Coefficients::Zero());
   duration_gradient->assign(durations_.size(), 0.0);
   for (size_t i = 0; i < durations_.size(); ++i) {
@@ -186,11 +186,11 @@ void QuinticSpline<Dim>::jerk_cost_gradient(std::vector<Coefficients>* coefficie
       const double int_j = 6 * c(3, d) * T + 12 * c(4, d) * T2 + 20 * c(5, d) * T3;
       const double int_jt = 3 * c(3, d) * T2 + 8 * c(4, d) * T3 + 15 * c(5, d) * T4;
       const double int_jt2 = 2 * c(3, d) * T3 + 6 * c(4, d) * T4 + 12 * c(5, d) * T5;
-      (*coefficient_gradient)[i](3, d) = 12 * int_j;
-      (*coefficient_gradient)[i](4, d) = 48 * int_jt;
-      (*coefficient_gradient)[i](5, d) = 120 * int_jt2;
+      (*coefficient_gradient)[i](3, d) = weights[d] * 12 * int_j;
+      (*coefficient_gradient)[i](4, d) = weights[d] * 48 * int_jt;
+      (*coefficient_gradient)[i](5, d) = weights[d] * 120 * int_jt2;
       const double j_end = 6 * c(3, d) + 24 * c(4, d) * T + 60 * c(5, d) * T2;
-      (*duration_gradient)[i] += j_end * j_end;  // the integrand at the upper limit
+      (*duration_gradient)[i] += weights[d] * j_end * j_end;  // the integrand at the upper limit
     }
   }
 }

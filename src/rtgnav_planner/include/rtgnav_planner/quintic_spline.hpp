@@ -47,8 +47,10 @@ class QuinticSpline {
   // Integral of |jerk|^2 over the whole curve, exactly (jerk is quadratic per piece), and
   // its gradient: with respect to each piece's coefficients, and explicitly (coefficients
   // held) to each duration.
-  double jerk_cost() const;
-  void jerk_cost_gradient(std::vector<Coefficients>* coefficient_gradient, std::vector<double>* duration_gradient) const;
+  // Each dimension may be weighted (e.g. yaw less than position).
+  double jerk_cost(const Vector& weights = Vector::Ones()) const;
+  void jerk_cost_gradient(std::vector<Coefficients>* coefficient_gradient, std::vector<double>* duration_gradient,
+                          const Vector& weights = Vector::Ones()) const;
 
  private:
   template <int> friend class MinimumJerkSystem;

@@ -1,0 +1,79 @@
+// The planner's back end: x(t), y(t), psi(t) as one minimum-jerk piecewise quintic whose
+// free variables are the inner waypoints and the piece durations (T_i = e^tau_i keeps
+// them positive), optimised with L-BFGS (liblbfgs) on
+//   J = w_jerk int |(x, y)'''|^2 + w_yaw int psi'''^2 + rho_T T
+//     + sum over K samples per piece of (T_i / K) [penalties]
+// with penalties (cubic hinges max(0, g)^3, C2 as Xu et al. use them):
+//   nonholonomy (no lateral body velocity), v <= v_max, |a_lon| <= a_max, |a_lat| <= a_lat_max,
+//   |omega| <= omega_max, attitude xi <= tilt_max, terrain risk (slope^2 + step^2),
+// and, in energy mode, the smooth power-limit penalty J_P = w_E SP(P_cons - P_limit)^2
+// from rtgnav_power with the terrain angles from rtgnav_terrain. Every gradient analytic,
+// end to end (through the surface mapping and MINCO's adjoint).
+#pragma once
+
+#include <vector>
+
+#include "rtgnav_planner/quintic_spline.hpp"
+#include "rtgnav_power/power_config.hpp"
+#include "rtgnav_terrain/surface_pose.hpp"
+
+namespace rtgnav::planner {
+
+struct OptimizerConfig {
+  double weight_jerk = 1.0;
+  double weight_yaw_jerk = 0.1;
+  double weight_time = 20.0;            // rho_T [cost per second]
+  double weight_nonholonomy = 1e4;
+  double weight_limits = 1e4;
+  double weight_risk = 10.0;            // rho_r
+  bool power_term = true;               // false: the baseline (no power term)
+  double weight_power = 10.0;           // w_E
+  double power_kappa = 1.0;             // softplus sharpness [1/W]
+  double power_margin_w = 0.0;          // the cap used: P_limit - margin (the exactness loop raises it)
+  int samples_per_piece = 16;
+  int max_iterations = 300;
+};
+
+struct TrajectoryProblem {
+  BoundaryState<3> start, end;           // (x, y, psi) with derivatives
+  std::vector<Eigen::Vector3d> waypoints;  // initial inner waypoints
+  std::vector<double> durations;           // initial piece durations
+};
+
+struct OptimizedTrajectory {
+  QuinticSpline<3> trajectory;
+  std::vector<Eigen::Vector3d> waypoints;
+  std::vector<double> durations;
+  double cost = 0;
+  int iterations = 0;
+  int status = 0;  // liblbfgs's return code
+};
+
+// The objective and its gradient at packed variables x = [q_1..q_{N-1} (3 each), tau_1..tau_N].
+class TrajectoryObjective {
+ public:
+  TrajectoryObjective(const TrajectoryProblem& problem, const terrain::SurfaceMapper& terrain,
+                      const power::PowerConfig& power, const OptimizerConfig& config);
+  double evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const;
+  Eigen::VectorXd pack(const std::vector<Eigen::Vector3d>& waypoints, const std::vector<double>& durations) const;
+  void unpack(const Eigen::VectorXd& x, std::vector<Eigen::Vector3d>* waypoints, std::vector<double>* durations) const;
+
+ private:
+  struct SampleCost {
+    double value = 0;
+    Eigen::Vector3d d_position = Eigen::Vector3d::Zero(), d_velocity = Eigen::Vector3d::Zero(),
+                    d_acceleration = Eigen::Vector3d::Zero();
+  };
+  SampleCost sample_cost(const Eigen::Vector3d& p, const Eigen::Vector3d& v, const Eigen::Vector3d& a) const;
+
+  TrajectoryProblem problem_;
+  const terrain::SurfaceMapper& terrain_;
+  power::PowerConfig power_;
+  OptimizerConfig config_;
+  double power_limit_w_;
+};
+
+OptimizedTrajectory optimize_trajectory(const TrajectoryProblem& problem, const terrain::SurfaceMapper& terrain,
+                                        const power::PowerConfig& power, const OptimizerConfig& config);
+
+}  // namespace rtgnav::planner

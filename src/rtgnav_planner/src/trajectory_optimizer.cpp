@@ -1,0 +1,222 @@
+#include "rtgnav_planner/trajectory_optimizer.hpp"
+
+#include <lbfgs.h>
+
+#include <cmath>
+#include <limits>
+
+#include "rtgnav_power/smooth_penalty.hpp"
+
+namespace rtgnav::planner {
+namespace {
+
+// max(0, g)^3 and its derivative: a C2 hinge.
+struct Hinge {
+  double value, derivative;
+};
+Hinge cubic_hinge(double g) {
+  if (g <= 0) return {0.0, 0.0};
+  return {g * g * g, 3 * g * g};
+}
+
+// t^k and its first two derivatives' coefficients for the chain rule through a piece.
+double power_of(double t, int k) { return k <= 0 ? (k == 0 ? 1.0 : 0.0) : std::pow(t, k); }
+
+}  // namespace
+
+TrajectoryObjective::TrajectoryObjective(const TrajectoryProblem& problem, const terrain::SurfaceMapper& terrain,
+                                         const power::PowerConfig& power, const OptimizerConfig& config)
+    : problem_(problem), terrain_(terrain), power_(power), config_(config),
+      power_limit_w_(power.nominal_limit_w() + power.battery.max_discharge_w - config.power_margin_w) {}
+
+Eigen::VectorXd TrajectoryObjective::pack(const std::vector<Eigen::Vector3d>& waypoints,
+                                          const std::vector<double>& durations) const {
+  Eigen::VectorXd x(Eigen::Index(3 * waypoints.size() + durations.size()));
+  for (size_t j = 0; j < waypoints.size(); ++j) x.segment<3>(Eigen::Index(3 * j)) = waypoints[j];
+  for (size_t i = 0; i < durations.size(); ++i) x[Eigen::Index(3 * waypoints.size() + i)] = std::log(durations[i]);
+  return x;
+}
+
+void TrajectoryObjective::unpack(const Eigen::VectorXd& x, std::vector<Eigen::Vector3d>* waypoints,
+                                 std::vector<double>* durations) const {
+  const size_t inner = problem_.waypoints.size(), pieces = problem_.durations.size();
+  waypoints->resize(inner);
+  durations->resize(pieces);
+  for (size_t j = 0; j < inner; ++j) (*waypoints)[j] = x.segment<3>(Eigen::Index(3 * j));
+  for (size_t i = 0; i < pieces; ++i) (*durations)[i] = std::exp(x[Eigen::Index(3 * inner + i)]);  // T = e^tau > 0
+}
+
+TrajectoryObjective::SampleCost TrajectoryObjective::sample_cost(const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                                                                 const Eigen::Vector3d& a) const {
+  SampleCost cost;
+  const double c = std::cos(p.z()), s = std::sin(p.z());
+  const auto& limits = power_.rover.limits;
+  // Nonholonomy: the body has no lateral velocity.
+  const double v_lat = -v.x() * s + v.y() * c;
+  cost.value += config_.weight_nonholonomy * v_lat * v_lat;
+  cost.d_velocity += config_.weight_nonholonomy * 2 * v_lat * Eigen::Vector3d(-s, c, 0);
+  cost.d_position.z() += config_.weight_nonholonomy * 2 * v_lat * (-v.x() * c - v.y() * s);
+  // Speed (projected), longitudinal and lateral acceleration, yaw rate: cubic hinges.
+  const Hinge speed = cubic_hinge(v.x() * v.x() + v.y() * v.y() - limits.v_max_m_s * limits.v_max_m_s);
+  cost.value += config_.weight_limits * speed.value;
+  cost.d_velocity += config_.weight_limits * speed.derivative * Eigen::Vector3d(2 * v.x(), 2 * v.y(), 0);
+  const double a_lon = a.x() * c + a.y() * s, a_lat = -a.x() * s + a.y() * c;
+  const Hinge lon = cubic_hinge(a_lon * a_lon - limits.a_lon_max_m_s2 * limits.a_lon_max_m_s2);
+  const Hinge lat = cubic_hinge(a_lat * a_lat - limits.a_lat_max_m_s2 * limits.a_lat_max_m_s2);
+  cost.value += config_.weight_limits * (lon.value + lat.value);
+  cost.d_acceleration += config_.weight_limits * (lon.derivative * 2 * a_lon * Eigen::Vector3d(c, s, 0) +
+                                                  lat.derivative * 2 * a_lat * Eigen::Vector3d(-s, c, 0));
+  cost.d_position.z() += config_.weight_limits * (lon.derivative * 2 * a_lon * a_lat +
+                                                  lat.derivative * 2 * a_lat * (-a_lon));
+  const Hinge yaw_rate = cubic_hinge(v.z() * v.z() - limits.omega_max_rad_s * limits.omega_max_rad_s);
+  cost.value += config_.weight_limits * yaw_rate.value;
+  cost.d_velocity.z() += config_.weight_limits * yaw_rate.derivative * 2 * v.z();
+
+  // The terrain under the rover: attitude limit and risk.
+  const terrain::SurfacePose pose = terrain_.pose(p.x(), p.y(), p.z());
+  const Hinge tilt = cubic_hinge(pose.attitude_rad - limits.tilt_max_deg * M_PI / 180);
+  cost.value += config_.weight_limits * tilt.value;
+  cost.d_position += config_.weight_limits * tilt.derivative * pose.d_attitude;
+  const terrain::SurfaceRisk risk = terrain_.risk(p.x(), p.y(), p.z());
+  cost.value += config_.weight_risk * (risk.slope_rad * risk.slope_rad + risk.step_m * risk.step_m);
+  cost.d_position += config_.weight_risk * (2 * risk.slope_rad * risk.d_slope + 2 * risk.step_m * risk.d_step);
+
+  if (config_.power_term) {
+    power::MotionState state;
+    state.xdot_m_s = v.x();
+    state.ydot_m_s = v.y();
+    state.xddot_m_s2 = a.x();
+    state.yddot_m_s2 = a.y();
+    state.psi_rad = p.z();
+    state.omega_rad_s = v.z();
+    state.omegadot_rad_s2 = a.z();
+    state.phi_rad = pose.pitch_rad;
+    state.xi_rad = pose.attitude_rad;
+    const power::MotionPower motion = power::motion_power(power_.rover, state, power_.options);
+    const power::Penalty penalty = power::power_limit_penalty(motion.consumed.value_w, power_limit_w_,
+                                                              config_.weight_power, config_.power_kappa);
+    const power::MotionGradient& g = motion.consumed.gradient;
+    cost.value += penalty.value;
+    cost.d_velocity += penalty.derivative * Eigen::Vector3d(g.xdot_m_s, g.ydot_m_s, g.omega_rad_s);
+    cost.d_acceleration += penalty.derivative * Eigen::Vector3d(g.xddot_m_s2, g.yddot_m_s2, g.omegadot_rad_s2);
+    cost.d_position.z() += penalty.derivative * g.psi_rad;
+    // The terrain angles move with the pose.
+    cost.d_position += penalty.derivative * (g.phi_rad * pose.d_pitch + g.xi_rad * pose.d_attitude);
+  }
+  return cost;
+}
+
+double TrajectoryObjective::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const {
+  std::vector<Eigen::Vector3d> waypoints;
+  std::vector<double> durations;
+  unpack(x, &waypoints, &durations);
+  const MinimumJerkSystem<3> system(problem_.start, problem_.end, waypoints, durations);
+  const QuinticSpline<3>& spline = system.spline();
+  const Eigen::Vector3d jerk_weights(config_.weight_jerk, config_.weight_jerk, config_.weight_yaw_jerk);
+
+  std::vector<QuinticSpline<3>::Coefficients> d_coefficients;
+  std::vector<double> d_durations;
+  double total = spline.jerk_cost(jerk_weights);
+  spline.jerk_cost_gradient(&d_coefficients, &d_durations, jerk_weights);
+  const int samples = config_.samples_per_piece;
+  for (size_t i = 0; i < durations.size(); ++i) {
+    const double T = durations[i];
+    total += config_.weight_time * T;
+    d_durations[i] += config_.weight_time;
+    const auto& c = spline.coefficients(i);
+    for (int j = 0; j <= samples; ++j) {
+      // Trapezoid rule over the piece: sample j at t = (j / K) T, weight (T / K) w_j.
+      const double fraction = double(j) / samples, t = fraction * T;
+      const double w = (j == 0 || j == samples) ? 0.5 : 1.0;
+      Eigen::Vector3d p = Eigen::Vector3d::Zero(), v = p, a = p, jerk = p;
+      for (int k = 0; k < 6; ++k) {
+        const Eigen::Vector3d ck = c.row(k).transpose();
+        p += power_of(t, k) * ck;
+        v += k * power_of(t, k - 1) * ck;
+        a += k * (k - 1) * power_of(t, k - 2) * ck;
+        jerk += k * (k - 1) * (k - 2) * power_of(t, k - 3) * ck;
+      }
+      const SampleCost s = sample_cost(p, v, a);
+      const double dt = T / samples;
+      total += w * dt * s.value;
+      for (int k = 0; k < 6; ++k) {
+        d_coefficients[i].row(k) += w * dt *
+                                    (power_of(t, k) * s.d_position + k * power_of(t, k - 1) * s.d_velocity +
+                                     k * (k - 1) * power_of(t, k - 2) * s.d_acceleration)
+                                        .transpose();
+      }
+      // T moves both the sample's time (t = fraction T) and its weight (dt = T / K).
+      d_durations[i] += w * s.value / samples +
+                        w * dt * fraction * (s.d_position.dot(v) + s.d_velocity.dot(a) + s.d_acceleration.dot(jerk));
+    }
+  }
+  if (gradient) {
+    std::vector<Eigen::Vector3d> d_waypoints;
+    std::vector<double> d_implicit;
+    system.backpropagate(d_coefficients, &d_waypoints, &d_implicit);
+    gradient->resize(x.size());
+    for (size_t j = 0; j < waypoints.size(); ++j) gradient->segment<3>(Eigen::Index(3 * j)) = d_waypoints[j];
+    for (size_t i = 0; i < durations.size(); ++i) {
+      // tau = ln T: dJ/dtau = dJ/dT T.
+      (*gradient)[Eigen::Index(3 * waypoints.size() + i)] = (d_durations[i] + d_implicit[i]) * durations[i];
+    }
+  }
+  return total;
+}
+
+namespace {
+
+// What liblbfgs hands back to its callbacks.
+struct LbfgsContext {
+  const TrajectoryObjective* objective;
+  int iterations = 0;
+};
+
+lbfgsfloatval_t evaluate_for_lbfgs(void* instance, const lbfgsfloatval_t* x, lbfgsfloatval_t* g, const int n,
+                                   const lbfgsfloatval_t) {
+  const auto& objective = *static_cast<LbfgsContext*>(instance)->objective;
+  const Eigen::Map<const Eigen::VectorXd> point(x, n);
+  Eigen::VectorXd gradient;
+  try {
+    const double value = objective.evaluate(point, &gradient);
+    Eigen::Map<Eigen::VectorXd>(g, n) = gradient;
+    return value;
+  } catch (const std::exception&) {
+    // A trial step the model rejects (a vertical pitch, a degenerate duration): make the
+    // line search back off.
+    Eigen::Map<Eigen::VectorXd>(g, n).setZero();
+    return std::numeric_limits<double>::max() / 4;
+  }
+}
+
+int count_iterations(void* instance, const lbfgsfloatval_t*, const lbfgsfloatval_t*, const lbfgsfloatval_t,
+                     const lbfgsfloatval_t, const lbfgsfloatval_t, const lbfgsfloatval_t, const int, int iteration, int) {
+  static_cast<LbfgsContext*>(instance)->iterations = iteration;
+  return 0;
+}
+
+}  // namespace
+
+OptimizedTrajectory optimize_trajectory(const TrajectoryProblem& problem, const terrain::SurfaceMapper& terrain,
+                                        const power::PowerConfig& power, const OptimizerConfig& config) {
+  const TrajectoryObjective objective(problem, terrain, power, config);
+  Eigen::VectorXd x = objective.pack(problem.waypoints, problem.durations);
+  lbfgs_parameter_t parameters;
+  lbfgs_parameter_init(&parameters);
+  parameters.max_iterations = config.max_iterations;
+  parameters.epsilon = 1e-6;
+  parameters.past = 3;
+  parameters.delta = 1e-6;
+  parameters.linesearch = LBFGS_LINESEARCH_BACKTRACKING_STRONG_WOLFE;
+  LbfgsContext context{&objective};
+  lbfgsfloatval_t cost = 0;
+  OptimizedTrajectory result;
+  result.status = lbfgs(int(x.size()), x.data(), &cost, evaluate_for_lbfgs, count_iterations, &context, &parameters);
+  result.cost = cost;
+  result.iterations = context.iterations;
+  objective.unpack(x, &result.waypoints, &result.durations);
+  result.trajectory = QuinticSpline<3>::minimum_jerk(problem.start, problem.end, result.waypoints, result.durations);
+  return result;
+}
+
+}  // namespace rtgnav::planner
