@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "rtgnav_planner/trajectory_evaluation.hpp"
 #include "rtgnav_power/smooth_penalty.hpp"
 
 namespace rtgnav::planner {
@@ -216,6 +217,31 @@ OptimizedTrajectory optimize_trajectory(const TrajectoryProblem& problem, const 
   result.iterations = context.iterations;
   objective.unpack(x, &result.waypoints, &result.durations);
   result.trajectory = QuinticSpline<3>::minimum_jerk(problem.start, problem.end, result.waypoints, result.durations);
+  return result;
+}
+
+CappedTrajectory optimize_within_power_limit(const TrajectoryProblem& problem, const terrain::SurfaceMapper& terrain,
+                                             const power::PowerConfig& power, OptimizerConfig config, int max_rounds,
+                                             double rate_hz) {
+  CappedTrajectory result;
+  result.power_limit_w = power.nominal_limit_w() + power.battery.max_discharge_w;
+  TrajectoryProblem current = problem;
+  for (result.rounds = 1; result.rounds <= max_rounds; ++result.rounds) {
+    result.optimized = optimize_trajectory(current, terrain, power, config);
+    // The dense check uses the true model at >= 100 Hz, not the optimiser's samples.
+    const auto dense = evaluate_trajectory(result.optimized.trajectory, terrain, power, rate_hz);
+    result.dense_peak_w = dense.profile.peak_consumed_w;
+    result.margin_w = config.power_margin_w;
+    const double excess = dense.profile.max_excess_w;
+    if (excess <= 0 || !config.power_term) {
+      result.within_cap = excess <= 0;
+      return result;
+    }
+    config.power_margin_w += excess + 0.1;  // aim lower by what went over, and a little more
+    current.waypoints = result.optimized.waypoints;  // warm start
+    current.durations = result.optimized.durations;
+  }
+  result.rounds = max_rounds;
   return result;
 }
 

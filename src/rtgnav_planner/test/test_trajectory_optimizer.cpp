@@ -92,4 +92,29 @@ TEST(TrajectoryOptimizer, FlatOpenGroundGivesAStraightLineNearTopSpeed) {
   EXPECT_LT(evaluation.profile.peak_consumed_w, 200.0);
 }
 
+// The paper's claim on one climb: with the power term the dense peak stays within the
+// 200 W cap yet uses it (>= 99 %); without it the same climb goes over.
+TEST(TrajectoryOptimizer, TenDegreeClimbStaysWithinTheCapOnlyWithThePowerTerm) {
+  const double slope = std::tan(10 * M_PI / 180);
+  const auto grid = ground([&](double x, double) { return slope * x; });
+  const terrain::SurfaceMapper terrain(grid);
+  const power::PowerConfig power;  // the paper's rover: base 100 W, cap 200 W
+  const TrajectoryProblem problem = straight(5, 30, 6, 0.6);
+
+  const auto energy = planner::optimize_within_power_limit(problem, terrain, power, OptimizerConfig{});
+  std::printf("energy: peak %.2f W after %d rounds (margin %.2f W), duration %.2f s\n", energy.dense_peak_w,
+              energy.rounds, energy.margin_w, energy.optimized.trajectory.duration());
+  EXPECT_TRUE(energy.within_cap);
+  EXPECT_LE(energy.dense_peak_w, 200.0);
+  EXPECT_GE(energy.dense_peak_w, 0.99 * 200.0) << "safe because tight, not because slow";
+
+  OptimizerConfig baseline;
+  baseline.power_term = false;
+  const auto unconstrained = planner::optimize_within_power_limit(problem, terrain, power, baseline);
+  std::printf("baseline: peak %.2f W, duration %.2f s\n", unconstrained.dense_peak_w,
+              unconstrained.optimized.trajectory.duration());
+  EXPECT_GT(unconstrained.dense_peak_w, 200.0);
+  EXPECT_LT(unconstrained.optimized.trajectory.duration(), energy.optimized.trajectory.duration());
+}
+
 }  // namespace

@@ -76,4 +76,20 @@ class TrajectoryObjective {
 OptimizedTrajectory optimize_trajectory(const TrajectoryProblem& problem, const terrain::SurfaceMapper& terrain,
                                         const power::PowerConfig& power, const OptimizerConfig& config);
 
+// Exactness: optimise, evaluate P_cons densely (rate_hz), and while the dense peak exceeds
+// the cap anywhere, lower the cap the penalty aims at by the excess (plus a small step) and
+// re-solve from the last solution. The result's dense peak never exceeds the cap (or
+// `rounds` says the loop gave up: max_rounds reached).
+struct CappedTrajectory {
+  OptimizedTrajectory optimized;
+  double dense_peak_w = 0;
+  double power_limit_w = 0;
+  double margin_w = 0;  // how far below the cap the penalty finally aimed
+  int rounds = 0;
+  bool within_cap = false;
+};
+CappedTrajectory optimize_within_power_limit(const TrajectoryProblem& problem, const terrain::SurfaceMapper& terrain,
+                                             const power::PowerConfig& power, OptimizerConfig config,
+                                             int max_rounds = 8, double rate_hz = 100.0);
+
 }  // namespace rtgnav::planner
