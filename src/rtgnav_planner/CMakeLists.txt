@@ -10,7 +10,7 @@ find_package(rtgnav_terrain REQUIRED)
 find_package(rtgnav_power REQUIRED)
 
 add_library(rtgnav_planner SHARED src/path_search.cpp src/quintic_spline.cpp src/trajectory_evaluation.cpp
-  src/trajectory_optimizer.cpp)
+  src/trajectory_optimizer.cpp src/planner.cpp)
 add_library(rtgnav_planner::rtgnav_planner ALIAS rtgnav_planner)
 target_include_directories(rtgnav_planner PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
@@ -25,7 +25,7 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_planner_foundations test/test_planner_foundations.cpp test/test_trajectory_evaluation.cpp
-    test/test_trajectory_optimizer.cpp)
+    test/test_trajectory_optimizer.cpp test/test_planner_modes.cpp)
   target_link_libraries(test_planner_foundations PRIVATE rtgnav_planner GTest::gtest_main)
   gtest_discover_tests(test_planner_foundations DISCOVERY_MODE PRE_TEST)
 endif()
