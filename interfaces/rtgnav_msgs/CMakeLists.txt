@@ -3,6 +3,7 @@ project(rtgnav_msgs CXX)
 
 set(msg_files
   msg/MissionStatus.msg
+  msg/PlannerStatus.msg
   msg/PowerForecast.msg
   msg/PowerSample.msg
   msg/PowerStatus.msg

@@ -13,7 +13,13 @@
   <depend>rtgnav_power</depend>
   <depend>libeigen3-dev</depend>
   <depend>liblbfgs-dev</depend>
+  <!-- the planner component -->
+  <depend>rtgnav_core</depend>
+  <depend>rtgnav_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
   <test_depend>libgtest-dev</test_depend>
+  <test_depend>rtgnav_testing</test_depend>
 
   <export>
     <build_type>cmake</build_type>

@@ -21,7 +21,8 @@ std::string position_text(const Eigen::Vector2d& p) {
 }  // namespace
 
 SearchPath search_path(const terrain::TerrainGrid& map, const power::RoverParameters& rover,
-                       const Eigen::Vector2d& start_m, const Eigen::Vector2d& goal_m, const PathSearchConfig& config) {
+                       const Eigen::Vector2d& start_m, const Eigen::Vector2d& goal_m, const PathSearchConfig& config,
+                       const terrain::TerrainGrid* clearance) {
   if (map.cols() < 2 || map.rows() < 2 || !map.has_layer(config.traversability_layer)) {
     throw PlanningError("the terrain map is empty (no '" + std::string(config.traversability_layer) + "' layer)");
   }
@@ -38,13 +39,20 @@ SearchPath search_path(const terrain::TerrainGrid& map, const power::RoverParame
   };
   // Passability of a cell: its traversability in (0, 1], unknown as configured, 0 blocked.
   auto passability = [&](size_t cell) {
+    if (clearance && clearance->elevation().data()[cell] < config.inflation_m) return 0.0;  // the body would not fit
     const float t = traversability.data()[cell];
     if (std::isnan(t)) return config.allow_unknown ? config.unknown_traversability : 0.0;
     return double(t);
   };
   const size_t start = cell_of(start_m), goal = cell_of(goal_m);
-  if (passability(goal) <= 0) throw PlanningError("the goal " + position_text(goal_m) + " is in an obstacle");
-  if (passability(start) <= 0) throw PlanningError("the start " + position_text(start_m) + " is in an obstacle");
+  if (traversability.data()[goal] <= 0 || (std::isnan(traversability.data()[goal]) && !config.allow_unknown)) {
+    throw PlanningError("the goal " + position_text(goal_m) + " is in an obstacle");
+  }
+  if (traversability.data()[start] <= 0) throw PlanningError("the start " + position_text(start_m) + " is in an obstacle");
+  if (clearance && passability(goal) <= 0) {
+    throw PlanningError("the goal " + position_text(goal_m) + " is within " + std::to_string(config.inflation_m) +
+                        " m of an obstacle: the rover does not fit there");
+  }
   if (!(rover.resistance.c0_n > 0)) throw PlanningError("rover.resistance.c0_n must be > 0 to weigh climbs");
 
   const double climb_cost_per_m = config.energy_weight * rover.mass_kg * rover.gravity_m_s2 / rover.resistance.c0_n;

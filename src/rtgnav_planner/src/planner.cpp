@@ -3,6 +3,9 @@
 #include <chrono>
 #include <cmath>
 
+#include "rtgnav_planner/distance_field.hpp"
+#include <cmath>
+
 namespace rtgnav::planner {
 
 PlannerMode parse_planner_mode(const std::string& text) {
@@ -33,7 +36,10 @@ Plan plan_trajectory(const terrain::TerrainGrid& map, const terrain::SurfaceMapp
   Plan plan;
   plan.mode = mode;
   plan.power_limit_w = limit;
-  plan.path = search_path(map, power.rover, request.start_pose.head<2>(), request.goal_pose.head<2>(), config.search);
+  const terrain::TerrainGrid clearance = clearance_map(map);
+  PathSearchConfig search = config.search;
+  search.inflation_m = 0.5 * power.rover.footprint_width_m;
+  plan.path = search_path(map, power.rover, request.start_pose.head<2>(), request.goal_pose.head<2>(), search, &clearance);
   const auto points = resample_path(plan.path.points, config.waypoint_spacing_m);
   plan.lower_bound_s = power_limited_minimum_time(points, terrain, power);
 
@@ -52,6 +58,7 @@ Plan plan_trajectory(const terrain::TerrainGrid& map, const terrain::SurfaceMapp
 
   // Waypoints along the path with headings along it; durations at the power-limited speed.
   TrajectoryProblem problem;
+  problem.clearance = &clearance;
   problem.start.position = request.start_pose;
   problem.start.velocity = request.start_velocity;
   problem.end.position = request.goal_pose;

@@ -78,6 +78,12 @@ TrajectoryObjective::SampleCost TrajectoryObjective::sample_cost(const Eigen::Ve
   const Hinge tilt = cubic_hinge(pose.attitude_rad - limits.tilt_max_deg * M_PI / 180);
   cost.value += config_.weight_limits * tilt.value;
   cost.d_position += config_.weight_limits * tilt.derivative * pose.d_attitude;
+  if (problem_.clearance) {
+    const terrain::HeightSample distance = problem_.clearance->sample(p.x(), p.y());
+    const Hinge close = cubic_hinge(config_.clearance_m - distance.height_m);
+    cost.value += config_.weight_clearance * close.value;
+    cost.d_position -= config_.weight_clearance * close.derivative * Eigen::Vector3d(distance.dh_dx, distance.dh_dy, 0);
+  }
   const terrain::SurfaceRisk risk = terrain_.risk(p.x(), p.y(), p.z());
   cost.value += config_.weight_risk * (risk.slope_rad * risk.slope_rad + risk.step_m * risk.step_m);
   cost.d_position += config_.weight_risk * (2 * risk.slope_rad * risk.d_slope + 2 * risk.step_m * risk.d_step);

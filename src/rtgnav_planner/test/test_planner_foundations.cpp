@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "rtgnav_planner/distance_field.hpp"
 #include "rtgnav_planner/path_search.hpp"
 #include "rtgnav_planner/quintic_spline.hpp"
 
@@ -177,6 +178,21 @@ TEST(PathSearch, ErrorsNameTheCause) {
   expect_error(walled, {5, 5}, {15, 5}, "is in an obstacle");
   expect_error(walled, {5, 5}, {45, 5}, "is off the map");
   expect_error(terrain::TerrainGrid::covering({0, 0}, {5, 5}, 1.0), {1, 1}, {2, 2}, "the terrain map is empty");
+}
+
+TEST(ClearanceMap, EuclideanDistanceToTheNearestObstacle) {
+  terrain::TerrainGrid map = terrain::TerrainGrid::covering({0, 0}, {10, 10}, 0.1);
+  terrain::Layer& t = map.add_layer("traversability", 1.0f);
+  t(50, 50) = 0.0f;  // one obstacle cell at (5, 5)
+  const auto clearance = planner::clearance_map(map, 20.0);
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(5, 5), Eigen::Vector2d(8, 9), Eigen::Vector2d(0.3, 6.1), Eigen::Vector2d(9.9, 0.2)}) {
+    EXPECT_NEAR(clearance.height(p.x(), p.y()), (p - Eigen::Vector2d(5, 5)).norm(), 1e-5) << p.transpose();
+  }
+  const auto sample = clearance.sample(7.05, 5.05);
+  EXPECT_NEAR(sample.dh_dx, 1.0, 0.05) << "the distance grows away from the obstacle";
+  terrain::TerrainGrid open = terrain::TerrainGrid::covering({0, 0}, {5, 5}, 0.5);
+  open.add_layer("traversability", 1.0f);
+  EXPECT_FLOAT_EQ(planner::clearance_map(open, 3.0).height(2, 2), 3.0f) << "no obstacle: the cap";
 }
 
 TEST(PathSearch, ResampledWaypointsAreEvenlySpaced) {

@@ -27,6 +27,7 @@ struct PathSearchConfig {
   bool allow_unknown = true;     // unknown cells (NaN traversability) are passable ...
   double unknown_traversability = 0.5;  // ... at this traversability
   const char* traversability_layer = "traversability";
+  double inflation_m = 1.0;      // with a clearance map: cells nearer an obstacle are blocked (half the 2 m width)
 };
 
 struct SearchPath {
@@ -38,9 +39,11 @@ struct SearchPath {
 };
 
 // Throws PlanningError. The grid must hold an elevation and a traversability layer.
+// `clearance` (planner::clearance_map of the same grid), if given, blocks cells within
+// config.inflation_m of an obstacle — the rover's body must fit, not only its centre.
 SearchPath search_path(const terrain::TerrainGrid& map, const power::RoverParameters& rover,
                        const Eigen::Vector2d& start_m, const Eigen::Vector2d& goal_m,
-                       const PathSearchConfig& config = {});
+                       const PathSearchConfig& config = {}, const terrain::TerrainGrid* clearance = nullptr);
 
 // Every `spacing_m` along the path (start and goal included): the back end's waypoints.
 std::vector<Eigen::Vector2d> resample_path(const std::vector<Eigen::Vector2d>& points, double spacing_m);

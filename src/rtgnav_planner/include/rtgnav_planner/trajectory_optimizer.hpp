@@ -6,6 +6,7 @@
 // with penalties (cubic hinges max(0, g)^3, C2 as Xu et al. use them):
 //   nonholonomy (no lateral body velocity), v <= v_max, |a_lon| <= a_max, |a_lat| <= a_lat_max,
 //   |omega| <= omega_max, attitude xi <= tilt_max, terrain risk (slope^2 + step^2),
+//   clearance from hard obstacles (distance field) >= clearance_m,
 // and, in energy mode, the smooth power-limit penalty J_P = w_E SP(P_cons - P_limit)^2
 // from rtgnav_power with the terrain angles from rtgnav_terrain. Every gradient analytic,
 // end to end (through the surface mapping and MINCO's adjoint).
@@ -26,6 +27,8 @@ struct OptimizerConfig {
   double weight_nonholonomy = 1e4;
   double weight_limits = 1e4;
   double weight_risk = 10.0;            // rho_r
+  double weight_clearance = 1e4;
+  double clearance_m = 1.1;             // half the rover's 2 m width and a margin
   bool power_term = true;               // false: the baseline (no power term)
   double weight_power = 10.0;           // w_E
   double power_kappa = 1.0;             // softplus sharpness [1/W]
@@ -38,6 +41,7 @@ struct TrajectoryProblem {
   BoundaryState<3> start, end;           // (x, y, psi) with derivatives
   std::vector<Eigen::Vector3d> waypoints;  // initial inner waypoints
   std::vector<double> durations;           // initial piece durations
+  const terrain::TerrainGrid* clearance = nullptr;  // planner::clearance_map of the terrain; none: no clearance term
 };
 
 struct OptimizedTrajectory {

@@ -1,0 +1,188 @@
+// planner: plans on /terrain/map from /odom to each /goal_pose with rtgnav_planner's
+// pipeline; publishes /trajectory (rtgnav_msgs/SplineTrajectory with its planned power
+// profile) and /plan (nav_msgs/Path), transient local, and /planner/status — a failure is
+// a status with its reason, never an empty or stale trajectory.
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include "geometry_msgs/msg/pose_stamped.hpp"
+#include "nav_msgs/msg/odometry.hpp"
+#include "nav_msgs/msg/path.hpp"
+#include "rtgnav_core/component.hpp"
+#include "rtgnav_msgs/msg/planner_status.hpp"
+#include "rtgnav_msgs/msg/power_status.hpp"
+#include "rtgnav_msgs/msg/spline_trajectory.hpp"
+#include "rtgnav_msgs/msg/terrain_map.hpp"
+#include "rtgnav_planner/planner.hpp"
+
+namespace rtgnav_planner {
+
+using namespace rtgnav;
+namespace Status = rtgnav_msgs::msg::PlannerStatus_Constants;
+
+double yaw_of(const geometry_msgs::msg::Quaternion& q) {
+  return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+}
+
+// The message's grid as a TerrainGrid: MapMetaData's origin is the corner of cell (0, 0),
+// the grid's nodes are cell centres.
+terrain::TerrainGrid grid_from(const rtgnav_msgs::msg::TerrainMap& message) {
+  const auto& info = message.info();
+  const double res = info.resolution();
+  terrain::TerrainGrid grid(Eigen::Vector2d(info.origin().position().x() + res / 2, info.origin().position().y() + res / 2),
+                            res, info.width(), info.height());
+  for (const auto& layer : message.layers()) {
+    if (layer.data().size() != size_t(info.width()) * info.height()) {
+      throw std::invalid_argument("terrain map layer '" + layer.name() + "' has " + std::to_string(layer.data().size()) +
+                                  " cells, the grid " + std::to_string(size_t(info.width()) * info.height()));
+    }
+    terrain::Layer& target = layer.name() == terrain::TerrainGrid::kElevation ? grid.elevation() : grid.add_layer(layer.name());
+    std::copy(layer.data().begin(), layer.data().end(), target.data());
+  }
+  return grid;
+}
+
+class PlannerComponent : public Node {
+ public:
+  explicit PlannerComponent(const NodeOptions& options) : Node("planner", options) {
+    const std::string power_file = declare_parameter<std::string>("power_config_file", "");
+    power_ = power_file.empty() ? power::PowerConfig{} : power::load_power_config(power_file);
+    mode_ = planner::parse_planner_mode(declare_parameter<std::string>("mode", "energy"));
+    config_.waypoint_spacing_m = declare_parameter<double>("waypoint_spacing_m", config_.waypoint_spacing_m);
+    config_.optimizer.weight_time = declare_parameter<double>("weight_time", config_.optimizer.weight_time);
+    power_sample_period_s_ = declare_parameter<double>("power_sample_period_s", 0.1);
+
+    trajectory_publisher_ = create_publisher<rtgnav_msgs::msg::SplineTrajectory>("/trajectory", TransientLocalQoS(1));
+    path_publisher_ = create_publisher<nav_msgs::msg::Path>("/plan", TransientLocalQoS(1));
+    status_publisher_ = create_publisher<rtgnav_msgs::msg::PlannerStatus>("~/status", TransientLocalQoS(1));
+    map_subscription_ = create_subscription<rtgnav_msgs::msg::TerrainMap>(
+        "/terrain/map", TransientLocalQoS(1), [this](std::shared_ptr<const rtgnav_msgs::msg::TerrainMap> map) {
+          map_ = std::move(map);
+          if (pending_goal_) plan();
+        });
+    odom_subscription_ = create_subscription<nav_msgs::msg::Odometry>(
+        "/odom", SensorDataQoS(), [this](std::shared_ptr<const nav_msgs::msg::Odometry> odom) {
+          odom_ = std::move(odom);
+          if (pending_goal_ && map_) plan();
+        });
+    goal_subscription_ = create_subscription<geometry_msgs::msg::PoseStamped>(
+        "/goal_pose", TransientLocalQoS(1), [this](const geometry_msgs::msg::PoseStamped& goal) {
+          goal_ = goal;
+          pending_goal_ = true;
+          plan();
+        });
+  }
+
+ private:
+  void publish_status(uint8_t state, const std::string& reason, const planner::Plan* plan = nullptr) {
+    rtgnav_msgs::msg::PlannerStatus status;
+    status.header().stamp(now().to_msg());
+    status.state(state);
+    status.reason(reason);
+    status.trajectory_id(trajectory_id_);
+    status.planner_mode(planner::to_string(mode_));
+    if (plan) {
+      status.planning_time_s(plan->planning_time_ms / 1000);
+      status.planned_peak_power_w(plan->planned_peak_w);
+      status.power_limit_w(plan->power_limit_w);
+      status.duration_s(plan->duration_s);
+      status.lower_bound_s(plan->lower_bound_s);
+    }
+    status_publisher_->publish(status);
+    if (state == Status::STATE_FAILED) RTGNAV_WARN(get_logger(), "no plan: %s", reason.c_str());
+  }
+
+  void plan() {
+    if (!map_ || !odom_) {
+      publish_status(Status::STATE_WAITING, !map_ ? "no terrain map yet" : "no odometry yet");
+      return;
+    }
+    pending_goal_ = false;
+    try {
+      const terrain::TerrainGrid grid = grid_from(*map_);
+      const terrain::SurfaceMapper mapper(grid, {power_.rover.footprint_length_m, power_.rover.footprint_width_m, 5, 7});
+      planner::PlanRequest request;
+      const auto& pose = odom_->pose().pose();
+      request.start_pose = {pose.position().x(), pose.position().y(), yaw_of(pose.orientation())};
+      // Start from the rover's motion (projected): continuous in velocity.
+      const double v = odom_->twist().twist().linear().x();
+      request.start_velocity = {v * std::cos(request.start_pose.z()), v * std::sin(request.start_pose.z()),
+                                odom_->twist().twist().angular().z()};
+      request.goal_pose = {goal_.pose().position().x(), goal_.pose().position().y(), yaw_of(goal_.pose().orientation())};
+      const planner::Plan plan = planner::plan_trajectory(grid, mapper, power_, request, mode_, config_);
+      publish_plan(plan, mapper);
+      publish_status(Status::STATE_PLANNED, "", &plan);
+      RTGNAV_INFO(get_logger(), "planned %.1f m in %.0f ms: %.1f s, peak %.1f W of %.1f W", plan.length_m,
+                  plan.planning_time_ms, plan.duration_s, plan.planned_peak_w, plan.power_limit_w);
+    } catch (const std::exception& error) {
+      publish_status(Status::STATE_FAILED, error.what());
+    }
+  }
+
+  void publish_plan(const planner::Plan& plan, const terrain::SurfaceMapper& mapper) {
+    const Time stamp = now();
+    auto message = std::make_unique<rtgnav_msgs::msg::SplineTrajectory>();
+    message->header().stamp(stamp.to_msg());
+    message->header().frame_id("map");
+    message->start_time(stamp.to_msg());
+    message->trajectory_id(++trajectory_id_);
+    message->planner_mode(plan.mode == planner::PlannerMode::Energy     ? rtgnav_msgs::msg::SplineTrajectory_Constants::MODE_ENERGY
+                          : plan.mode == planner::PlannerMode::Baseline ? rtgnav_msgs::msg::SplineTrajectory_Constants::MODE_BASELINE
+                                                                        : rtgnav_msgs::msg::SplineTrajectory_Constants::MODE_SPEEDCAP);
+    for (size_t i = 0; i < plan.trajectory.pieces(); ++i) {
+      message->piece_durations_s().push_back(plan.trajectory.durations()[i]);
+      message->piece_is_wait().push_back(false);
+      const auto& c = plan.trajectory.coefficients(i);
+      for (int k = 0; k < 6; ++k) {  // lowest order first, six per piece
+        message->coefficients_x().push_back(c(k, 0));
+        message->coefficients_y().push_back(c(k, 1));
+        message->coefficients_yaw().push_back(c(k, 2));
+      }
+    }
+    const auto dense = planner::evaluate_trajectory(plan.trajectory, mapper, power_, 1.0 / power_sample_period_s_);
+    message->power_sample_period_s(power_sample_period_s_);
+    for (const auto& sample : dense.samples) message->planned_power_w().push_back(sample.p_cons_w);
+    message->power_limit_w(plan.power_limit_w);
+    message->planned_peak_power_w(plan.planned_peak_w);
+    message->planned_energy_wh(plan.energy_wh);
+    message->planning_time_s(plan.planning_time_ms / 1000);
+
+    auto path = std::make_unique<nav_msgs::msg::Path>();
+    path->header(message->header());
+    for (double t = 0; t <= plan.duration_s + 1e-9; t += 0.5) {
+      const Eigen::Vector3d p = plan.trajectory.position(t);
+      geometry_msgs::msg::PoseStamped pose;
+      pose.header().stamp((stamp + Duration::from_seconds(t)).to_msg());
+      pose.header().frame_id("map");
+      pose.pose().position().x(p.x());
+      pose.pose().position().y(p.y());
+      pose.pose().position().z(mapper.pose(p.x(), p.y(), p.z()).height_m);
+      pose.pose().orientation().z(std::sin(p.z() / 2));
+      pose.pose().orientation().w(std::cos(p.z() / 2));
+      path->poses().push_back(pose);
+    }
+    trajectory_publisher_->publish(std::move(message));
+    path_publisher_->publish(std::move(path));
+  }
+
+  power::PowerConfig power_;
+  planner::PlannerMode mode_ = planner::PlannerMode::Energy;
+  planner::PlannerConfig config_;
+  double power_sample_period_s_ = 0.1;
+  std::shared_ptr<const rtgnav_msgs::msg::TerrainMap> map_;
+  std::shared_ptr<const nav_msgs::msg::Odometry> odom_;
+  geometry_msgs::msg::PoseStamped goal_;
+  bool pending_goal_ = false;
+  uint32_t trajectory_id_ = 0;
+  std::shared_ptr<Publisher<rtgnav_msgs::msg::SplineTrajectory>> trajectory_publisher_;
+  std::shared_ptr<Publisher<nav_msgs::msg::Path>> path_publisher_;
+  std::shared_ptr<Publisher<rtgnav_msgs::msg::PlannerStatus>> status_publisher_;
+  std::shared_ptr<Subscription<rtgnav_msgs::msg::TerrainMap>> map_subscription_;
+  std::shared_ptr<Subscription<nav_msgs::msg::Odometry>> odom_subscription_;
+  std::shared_ptr<Subscription<geometry_msgs::msg::PoseStamped>> goal_subscription_;
+};
+
+}  // namespace rtgnav_planner
+
+RTGNAV_REGISTER_COMPONENT(rtgnav_planner::PlannerComponent)
