@@ -8,10 +8,14 @@ add_compile_options(-Wall -Wextra)
 find_package(rtgnav_perception REQUIRED)
 find_package(rtgnav_sim REQUIRED)
 find_package(rtgnav_terrain REQUIRED)
+find_package(rtgnav_planner REQUIRED)
+find_package(rtgnav_power REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
-add_executable(rtgnav src/main.cpp src/bench_perception.cpp)
+add_executable(rtgnav src/main.cpp src/bench_perception.cpp src/plan_command.cpp src/scenario_world.cpp)
 target_link_libraries(rtgnav PRIVATE rtgnav_perception::rtgnav_perception rtgnav_sim::rtgnav_sim
-  rtgnav_terrain::rtgnav_terrain)
+  rtgnav_terrain::rtgnav_terrain rtgnav_planner::rtgnav_planner rtgnav_power::rtgnav_power CLI11::CLI11 yaml-cpp)
 install(TARGETS rtgnav DESTINATION bin)
 install(FILES package.xml DESTINATION share/${PROJECT_NAME})
 
@@ -23,4 +27,9 @@ if(BUILD_TESTING)
     PASS_REGULAR_EXPRESSION "\"insert_0.2m_median_ms\": [0-9.]+" TIMEOUT 120)
   add_test(NAME rtgnav_unknown_command COMMAND rtgnav frobnicate)
   set_tests_properties(rtgnav_unknown_command PROPERTIES WILL_FAIL TRUE)
+  # rtgnav plan on the short scenario: JSON for the three modes.
+  add_test(NAME rtgnav_plan_short_crater_json
+    COMMAND rtgnav plan "${CMAKE_CURRENT_SOURCE_DIR}/../../config/scenarios/short_crater.yaml" --planner all --json)
+  set_tests_properties(rtgnav_plan_short_crater_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"planner\": \"speedcap\"" TIMEOUT 300)
 endif()

@@ -11,6 +11,10 @@
   <depend>rtgnav_perception</depend>
   <depend>rtgnav_sim</depend>
   <depend>rtgnav_terrain</depend>
+  <depend>rtgnav_planner</depend>
+  <depend>rtgnav_power</depend>
+  <depend>libcli11-dev</depend>
+  <depend>libyaml-cpp-dev</depend>
 
   <export>
     <build_type>cmake</build_type>

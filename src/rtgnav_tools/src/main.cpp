@@ -1,32 +1,39 @@
-// rtgnav: the project's command, one executable with subcommands.
+// rtgnav: the project's command, one executable with subcommands (CLI11).
+//   rtgnav plan SCENARIO.yaml [--planner energy|baseline|speedcap|all] [--json] [--export FILE.csv]
 //   rtgnav bench perception [--json] [--scans N]
-#include <cstdio>
-#include <string>
-#include <vector>
+#include <CLI/CLI.hpp>
 
 #include "bench_perception.hpp"
-
-namespace {
-
-int usage(int code) {
-  std::fprintf(code == 0 ? stdout : stderr,
-               "usage: rtgnav <command> [options]\n"
-               "commands:\n"
-               "  bench perception [--json] [--scans N]   time the perception pipeline per scan\n");
-  return code;
-}
-
-}  // namespace
+#include "plan_command.hpp"
 
 int main(int argc, char** argv) {
-  const std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "-h" || args[0] == "--help") return usage(args.empty() ? 2 : 0);
-  if (args[0] == "bench") {
-    if (args.size() < 2) return usage(2);
-    if (args[1] == "perception") return rtgnav_tools::bench_perception({args.begin() + 2, args.end()});
-    std::fprintf(stderr, "rtgnav bench: unknown benchmark '%s' (known: perception)\n", args[1].c_str());
-    return 2;
+  CLI::App app{"rtgnav: energy-aware navigation for planetary rovers"};
+  app.require_subcommand(1);
+
+  rtgnav_tools::PlanOptions plan;
+  auto* plan_cmd = app.add_subcommand("plan", "plan on a scenario's true terrain and report the metrics");
+  plan_cmd->add_option("scenario", plan.scenario, "scenario file (config/scenarios/*.yaml)")->required()->check(CLI::ExistingFile);
+  plan_cmd->add_option("--planner", plan.planner, "energy | baseline | speedcap | all")
+      ->check(CLI::IsMember({"energy", "baseline", "speedcap", "all"}));
+  plan_cmd->add_flag("--json", plan.json, "one JSON array of results");
+  plan_cmd->add_option("--export", plan.export_csv, "write the (first) plan's 100 Hz samples as CSV");
+
+  auto* bench = app.add_subcommand("bench", "benchmarks");
+  bench->require_subcommand(1);
+  bool json = false;
+  int scans = 40;
+  auto* perception = bench->add_subcommand("perception", "time the perception pipeline per LiDAR scan");
+  perception->add_flag("--json", json, "one JSON object");
+  perception->add_option("--scans", scans, "scans to time")->check(CLI::PositiveNumber);
+
+  CLI11_PARSE(app, argc, argv);
+  if (*plan_cmd) return rtgnav_tools::plan_command(plan);
+  if (*perception) {
+    std::vector<std::string> args;
+    if (json) args.push_back("--json");
+    args.push_back("--scans");
+    args.push_back(std::to_string(scans));
+    return rtgnav_tools::bench_perception(args);
   }
-  std::fprintf(stderr, "rtgnav: unknown command '%s'\n", args[0].c_str());
-  return usage(2);
+  return 0;
 }

@@ -1,0 +1,23 @@
+# The paper's setting (V.A): a 150 kg rover, 1.2 m x 2 m with panels, base load 100 W,
+# cap 200 W (RTG 110 W + solar 90 W), lunar gravity, across a crater field whose slopes
+# make planners without a power term exceed the cap.
+scenario: {name: lunar_paper, seed: 11}
+terrain:
+  size_m: [40.0, 30.0]
+  resolution_m: 0.1
+  gravity_m_s2: 1.62
+  hills: {count: 3, height_m: [2.0, 3.5], radius_m: [8.0, 12.0]}
+  craters: {count: 8, diameter_m: [2.0, 8.0], depth_to_diameter: 0.2, rim_height_to_diameter: 0.04}
+  rocks: {count: 40, diameter_m: [0.1, 0.5]}
+  roughness: {amplitude_m: 0.02, wavelength_m: 1.0}
+rover:
+  mass_kg: 150.0
+  inertia_z_kg_m2: 68.0
+power:
+  base_w: 100.0
+  rtg_w: 110.0
+  solar_w: 90.0
+  limit_w: 200.0
+mission:
+  start: {x_m: 4.0, y_m: 15.0, yaw_rad: 0.0}
+  goal: {x_m: 36.0, y_m: 15.0, yaw_rad: 0.0}
