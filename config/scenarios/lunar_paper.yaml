@@ -1,12 +1,12 @@
 # The paper's setting (V.A): a 150 kg rover, 1.2 m x 2 m with panels, base load 100 W,
 # cap 200 W (RTG 110 W + solar 90 W), lunar gravity, across a crater field whose slopes
 # make planners without a power term exceed the cap.
-scenario: {name: lunar_paper, seed: 11}
+scenario: {name: lunar_paper, seed: 18}
 terrain:
   size_m: [40.0, 30.0]
   resolution_m: 0.1
   gravity_m_s2: 1.62
-  hills: {count: 3, height_m: [2.0, 3.5], radius_m: [8.0, 12.0]}
+  hills: {count: 6, height_m: [2.0, 2.5], radius_m: [10.0, 14.0]}   # climbs no route avoids
   craters: {count: 8, diameter_m: [2.0, 8.0], depth_to_diameter: 0.2, rim_height_to_diameter: 0.04}
   rocks: {count: 40, diameter_m: [0.1, 0.5]}
   roughness: {amplitude_m: 0.02, wavelength_m: 1.0}
