@@ -1,9 +1,11 @@
 // rtgnav: the project's command, one executable with subcommands (CLI11).
 //   rtgnav plan SCENARIO.yaml [--planner energy|baseline|speedcap|all] [--json] [--export FILE.csv]
 //   rtgnav bench perception [--json] [--scans N]
+//   rtgnav bench planner [--json] [--trials N]
 #include <CLI/CLI.hpp>
 
 #include "bench_perception.hpp"
+#include "bench_planner.hpp"
 #include "plan_command.hpp"
 
 int main(int argc, char** argv) {
@@ -26,7 +28,13 @@ int main(int argc, char** argv) {
   perception->add_flag("--json", json, "one JSON object");
   perception->add_option("--scans", scans, "scans to time")->check(CLI::PositiveNumber);
 
+  int trials = 5;
+  auto* planner = bench->add_subcommand("planner", "planning time against route length");
+  planner->add_flag("--json", json, "one JSON object");
+  planner->add_option("--trials", trials, "terrains per route length")->check(CLI::PositiveNumber);
+
   CLI11_PARSE(app, argc, argv);
+  if (*planner) return rtgnav_tools::bench_planner(json, trials);
   if (*plan_cmd) return rtgnav_tools::plan_command(plan);
   if (*perception) {
     std::vector<std::string> args;

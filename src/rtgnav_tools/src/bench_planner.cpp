@@ -1,0 +1,79 @@
+// rtgnav bench planner: planning time (energy mode) against route length on generated
+// lunar terrains, several seeds per length, one thread.
+#include "bench_planner.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include "rtgnav_perception/traversability.hpp"
+#include "rtgnav_planner/planner.hpp"
+#include "rtgnav_terrain/lunar_terrain.hpp"
+
+namespace rtgnav_tools {
+
+using namespace rtgnav;
+
+int bench_planner(bool json, int trials) {
+  const std::vector<double> lengths_m = {12.0, 25.0, 50.0, 100.0};
+  const power::PowerConfig power;
+  std::map<double, std::vector<double>> times_ms, ratios;
+  for (const double length : lengths_m) {
+    for (int trial = 0; trial < trials; ++trial) {
+      terrain::LunarTerrainParameters p;
+      p.size_m = {length + 10.0, 30.0};
+      p.seed = uint64_t(100 + trial);
+      p.hills.count = int(length / 15) + 1;
+      p.craters.count = int(length / 8) + 1;
+      p.rocks.count = int(length * 1.5);
+      const Eigen::Vector3d start(5, 15, 0), goal(5 + length, 15, 0);
+      p.keep_clear = {{start.head<2>(), 3.0}, {goal.head<2>(), 3.0}};
+      const auto world = terrain::generate_lunar_terrain(p);
+      terrain::TerrainGrid map = terrain::TerrainGrid::covering(world.grid.origin_m(), world.grid.size_m(), 0.2);
+      for (size_t row = 0; row < map.rows(); ++row) {
+        for (size_t col = 0; col < map.cols(); ++col) {
+          const Eigen::Vector2d q = map.node_position(col, row);
+          map.height_at_node(col, row) = float(world.grid.height(q.x(), q.y()));
+        }
+      }
+      perception::update_traversability(map, {}, {0, 0}, {int(map.cols()) - 1, int(map.rows()) - 1});
+      const terrain::SurfaceMapper terrain(world.grid);
+      planner::PlanRequest request;
+      request.start_pose = start;
+      request.goal_pose = goal;
+      try {
+        const auto plan = planner::plan_trajectory(map, terrain, power, request, planner::PlannerMode::Energy);
+        times_ms[length].push_back(plan.planning_time_ms);
+        ratios[length].push_back(plan.duration_s / plan.lower_bound_s);
+      } catch (const std::exception& error) {
+        std::fprintf(stderr, "route %.0f m, seed %d: %s\n", length, trial, error.what());
+      }
+      if (!json) std::fprintf(stderr, "\rroute %.0f m: trial %d/%d", length, trial + 1, trials);
+    }
+    if (!json) std::fprintf(stderr, "\n");
+  }
+  auto percentile = [](std::vector<double> values, double q) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    return values[std::min(values.size() - 1, size_t(q * double(values.size() - 1) + 0.5))];
+  };
+  if (json) {
+    std::printf("{\"trials\": %d", trials);
+    for (const double length : lengths_m) {
+      std::printf(", \"route_%.0fm_median_ms\": %.2f, \"route_%.0fm_p90_ms\": %.2f, \"route_%.0fm_duration_over_t_lb\": %.4f",
+                  length, percentile(times_ms[length], 0.5), length, percentile(times_ms[length], 0.9), length,
+                  percentile(ratios[length], 0.5));
+    }
+    std::printf("}\n");
+  } else {
+    std::printf("planner (energy mode), %d generated terrains per route length\n", trials);
+    std::printf("%-10s %10s %10s %16s %8s\n", "route_m", "median_ms", "p90_ms", "duration/T_lb", "plans");
+    for (const double length : lengths_m) {
+      std::printf("%-10.0f %10.1f %10.1f %16.3f %8zu\n", length, percentile(times_ms[length], 0.5),
+                  percentile(times_ms[length], 0.9), percentile(ratios[length], 0.5), times_ms[length].size());
+    }
+  }
+  return 0;
+}
+
+}  // namespace rtgnav_tools
