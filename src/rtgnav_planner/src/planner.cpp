@@ -24,6 +24,47 @@ const char* to_string(PlannerMode mode) {
   return "?";
 }
 
+namespace {
+
+// The battery along the plan: if it falls below the reserve, wait at the start first.
+void add_waiting_if_needed(Plan& plan, const terrain::SurfaceMapper& terrain, const power::PowerConfig& power,
+                           const PlanRequest& request) {
+  const auto& battery = power.battery;
+  auto drive = evaluate_trajectory(plan.trajectory, terrain, power, 100.0);
+  plan.min_soc = drive.profile.min_battery_soc;
+  if (plan.min_soc >= battery.reserve) return;
+  const auto start_pose = terrain.pose(request.start_pose.x(), request.start_pose.y(), request.start_pose.z());
+  const double surplus_w = power.sources.available_w(0.0, start_pose.normal) - power.rover.base_load.total_w();
+  if (surplus_w <= 0) {
+    throw PlanningError("the route needs " + std::to_string((battery.reserve - plan.min_soc) * battery.capacity_wh) +
+                        " Wh more than the battery holds above its reserve, and standing still the sources (" +
+                        std::to_string(surplus_w + power.rover.base_load.total_w()) +
+                        " W) do not even cover the base load: waiting cannot recharge it");
+  }
+  // How low the stored energy would go if the battery could go below empty: the same
+  // drive on a bottomless battery offset far above zero.
+  const double start_wh = battery.soc0 * battery.capacity_wh, offset_wh = 1e5, bottomless_wh = 1e6;
+  power::PowerConfig bottomless = power;
+  bottomless.battery.capacity_wh = bottomless_wh;
+  bottomless.battery.soc0 = (start_wh + offset_wh) / bottomless_wh;
+  bottomless.battery.reserve = 0.0;
+  const double lowest_wh =
+      evaluate_trajectory(plan.trajectory, terrain, bottomless, 100.0).profile.min_battery_soc * bottomless_wh - offset_wh;
+  // Charge at the start what keeps the lowest point at the reserve, 1 % of capacity to spare.
+  const double deficit_wh = (battery.reserve + 0.01) * battery.capacity_wh - lowest_wh;
+  plan.wait_s = deficit_wh * 3600.0 / (battery.charge_efficiency * surplus_w);
+  power::PowerConfig after_wait = power;
+  after_wait.battery.soc0 = battery.soc0 + battery.charge_efficiency * surplus_w * plan.wait_s / 3600.0 / battery.capacity_wh;
+  if (after_wait.battery.soc0 > 1.0) {
+    throw PlanningError("the route needs more energy than the battery holds: it would have to start at " +
+                        std::to_string(100 * after_wait.battery.soc0) + " % charge");
+  }
+  drive = evaluate_trajectory(plan.trajectory, terrain, after_wait, 100.0);
+  plan.min_soc = drive.profile.min_battery_soc;
+}
+
+}  // namespace
+
 Plan plan_trajectory(const terrain::TerrainGrid& map, const terrain::SurfaceMapper& terrain,
                      const power::PowerConfig& power, const PlanRequest& request, PlannerMode mode,
                      const PlannerConfig& config) {
@@ -87,6 +128,7 @@ Plan plan_trajectory(const terrain::TerrainGrid& map, const terrain::SurfaceMapp
   }
   plan.trajectory = result.optimized.trajectory;
   plan.exactness_rounds = result.rounds;
+  add_waiting_if_needed(plan, terrain, power, request);
   plan.planned_peak_w = dense.profile.peak_consumed_w;
   plan.energy_wh = dense.profile.energy_consumed_wh;
   plan.duration_s = plan.trajectory.duration();

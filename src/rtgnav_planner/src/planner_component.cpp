@@ -130,6 +130,17 @@ class PlannerComponent : public Node {
     message->planner_mode(plan.mode == planner::PlannerMode::Energy     ? rtgnav_msgs::msg::SplineTrajectory_Constants::MODE_ENERGY
                           : plan.mode == planner::PlannerMode::Baseline ? rtgnav_msgs::msg::SplineTrajectory_Constants::MODE_BASELINE
                                                                         : rtgnav_msgs::msg::SplineTrajectory_Constants::MODE_SPEEDCAP);
+    if (plan.wait_s > 0) {
+      // A waiting piece first: at rest where the rover is, recharging.
+      const Eigen::Vector3d start = plan.trajectory.position(0);
+      message->piece_durations_s().push_back(plan.wait_s);
+      message->piece_is_wait().push_back(true);
+      for (int k = 0; k < 6; ++k) {
+        message->coefficients_x().push_back(k == 0 ? start.x() : 0.0);
+        message->coefficients_y().push_back(k == 0 ? start.y() : 0.0);
+        message->coefficients_yaw().push_back(k == 0 ? start.z() : 0.0);
+      }
+    }
     for (size_t i = 0; i < plan.trajectory.pieces(); ++i) {
       message->piece_durations_s().push_back(plan.trajectory.durations()[i]);
       message->piece_is_wait().push_back(false);
@@ -142,6 +153,9 @@ class PlannerComponent : public Node {
     }
     const auto dense = planner::evaluate_trajectory(plan.trajectory, mapper, power_, 1.0 / power_sample_period_s_);
     message->power_sample_period_s(power_sample_period_s_);
+    for (double t = 0; t < plan.wait_s; t += power_sample_period_s_) {
+      message->planned_power_w().push_back(power_.rover.base_load.total_w());  // standing still
+    }
     for (const auto& sample : dense.samples) message->planned_power_w().push_back(sample.p_cons_w);
     message->power_limit_w(plan.power_limit_w);
     message->planned_peak_power_w(plan.planned_peak_w);
@@ -153,7 +167,7 @@ class PlannerComponent : public Node {
     for (double t = 0; t <= plan.duration_s + 1e-9; t += 0.5) {
       const Eigen::Vector3d p = plan.trajectory.position(t);
       geometry_msgs::msg::PoseStamped pose;
-      pose.header().stamp((stamp + Duration::from_seconds(t)).to_msg());
+      pose.header().stamp((stamp + Duration::from_seconds(plan.wait_s + t)).to_msg());
       pose.header().frame_id("map");
       pose.pose().position().x(p.x());
       pose.pose().position().y(p.y());

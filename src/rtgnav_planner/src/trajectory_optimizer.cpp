@@ -231,11 +231,17 @@ CappedTrajectory optimize_within_power_limit(const TrajectoryProblem& problem, c
                                              double rate_hz) {
   CappedTrajectory result;
   result.power_limit_w = power.nominal_limit_w() + power.battery.max_discharge_w;
+  // The cap is P_avail plus the allowed discharge, as if the battery were always above its
+  // reserve: whether it is, the energy budget decides (waiting segments), not the cap.
+  power::PowerConfig capped = power;
+  capped.battery.capacity_wh = 1e9;
+  capped.battery.soc0 = 0.5;
+  capped.battery.reserve = 0.0;
   TrajectoryProblem current = problem;
   for (result.rounds = 1; result.rounds <= max_rounds; ++result.rounds) {
     result.optimized = optimize_trajectory(current, terrain, power, config);
     // The dense check uses the true model at >= 100 Hz, not the optimiser's samples.
-    const auto dense = evaluate_trajectory(result.optimized.trajectory, terrain, power, rate_hz);
+    const auto dense = evaluate_trajectory(result.optimized.trajectory, terrain, capped, rate_hz);
     result.dense_peak_w = dense.profile.peak_consumed_w;
     result.margin_w = config.power_margin_w;
     const double excess = dense.profile.max_excess_w;

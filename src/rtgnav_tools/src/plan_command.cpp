@@ -51,18 +51,18 @@ int plan_command(const PlanOptions& options) {
     for (size_t i = 0; i < modes.size(); ++i) {
       const planner::Plan plan = planner::plan_trajectory(map, terrain, world.power, request, modes[i]);
       const auto dense = planner::evaluate_trajectory(plan.trajectory, terrain, world.power, 100.0);
-      const double wait_s = 0.0;  // waiting segments: not yet
+      const double wait_s = plan.wait_s;
       if (options.json) {
         std::printf("%s{\"planner\": \"%s\", \"p_pmax_w\": %.3f, \"power_limit_w\": %.3f, \"plan_time_ms\": %.2f, "
                     "\"duration_s\": %.3f, \"length_m\": %.3f, \"energy_wh\": %.4f, \"wait_s\": %.1f, \"min_soc\": %.4f, "
                     "\"t_lb_s\": %.3f, \"duration_over_t_lb\": %.4f}",
                     i ? ", " : "", planner::to_string(plan.mode), plan.planned_peak_w, plan.power_limit_w,
                     plan.planning_time_ms, plan.duration_s, plan.length_m, plan.energy_wh, wait_s,
-                    dense.profile.min_battery_soc, plan.lower_bound_s, plan.duration_s / plan.lower_bound_s);
+                    plan.min_soc, plan.lower_bound_s, plan.duration_s / plan.lower_bound_s);
       } else {
         std::printf("%-9s %9.2f %9.2f %10.1f %10.2f %9.2f %10.4f %8.1f %8.4f %8.2f %9.3f\n", planner::to_string(plan.mode),
                     plan.planned_peak_w, plan.power_limit_w, plan.planning_time_ms, plan.duration_s, plan.length_m,
-                    plan.energy_wh, wait_s, dense.profile.min_battery_soc, plan.lower_bound_s,
+                    plan.energy_wh, wait_s, plan.min_soc, plan.lower_bound_s,
                     plan.duration_s / plan.lower_bound_s);
       }
       if (!options.export_csv.empty() && i == 0) {

@@ -7,6 +7,10 @@
 //             cap at steady speed, then further (by 5 %) until the plan's dense peak does:
 //             the naive safe planner
 // and the metrics of the result (P_pmax, duration, length, energy, T_lb).
+// Energy budget: where the battery would fall below its reserve, the plan first waits at
+// the start (at rest, charging with P_avail - P_base) long enough to drive the route above
+// the reserve; if the sources cannot even cover the base load, or the battery cannot hold
+// the energy the route needs, that is a PlanningError saying so.
 #pragma once
 
 #include <string>
@@ -41,6 +45,8 @@ struct Plan {
   double power_limit_w = 0;
   double duration_s = 0, length_m = 0, energy_wh = 0;
   double lower_bound_s = 0;        // T_lb along the front end's path
+  double wait_s = 0;               // standing still at the start to recharge before driving
+  double min_soc = 1;              // lowest state of charge along the plan (after the wait)
   double planning_time_ms = 0;
   int exactness_rounds = 0;
 };
