@@ -31,9 +31,8 @@ TrajectoryEvaluation evaluate_trajectory(const QuinticSpline<3>& trajectory, con
     sample.state.xi_rad = pose.attitude_rad;
     sample.panel_normal = pose.normal;
     const power::MotionPower terms = power::motion_power(power.rover, sample.state, power.options);
-    const double cos_phi = std::cos(pose.pitch_rad);
     result.samples.push_back({sample.time_s, p.x(), p.y(), p.z(), terms.body_speed_m_s,
-                              (a.x() * std::cos(p.z()) + a.y() * std::sin(p.z())) / cos_phi, v.z(), a.z(),
+                              terms.body_acceleration_m_s2, v.z(), a.z(),
                               pose.pitch_rad, pose.attitude_rad, terms.linear.value_w, terms.rotational.value_w,
                               terms.resistance.value_w, terms.consumed.value_w});
     model_samples.push_back(sample);

@@ -88,6 +88,7 @@ MotionPower motion_power(const RoverParameters& rover, const MotionState& s, con
 
   MotionPower result;
   result.body_speed_m_s = v / cos_phi;
+  result.body_acceleration_m_s2 = a / cos_phi;
   result.body_yaw_rate_rad_s = s.omega_rad_s / cos_xi;
 
   // P_lin = m a v / cos^2(phi) + m g v tan(phi)

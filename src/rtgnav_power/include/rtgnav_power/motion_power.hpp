@@ -66,6 +66,7 @@ struct MotionPower {
   PowerTerm motion;       // P_mot after the regeneration policy
   PowerTerm consumed;     // P_cons = P_base + P_mot
   double body_speed_m_s = 0;         // v_B
+  double body_acceleration_m_s2 = 0; // a_B
   double body_yaw_rate_rad_s = 0;    // omega_B
 };
 
