@@ -1,7 +1,11 @@
 // planner: plans on /terrain/map from /odom to each /goal_pose with rtgnav_planner's
 // pipeline; publishes /trajectory (rtgnav_msgs/SplineTrajectory with its planned power
-// profile) and /plan (nav_msgs/Path), transient local, and /planner/status — a failure is
-// a status with its reason, never an empty or stale trajectory.
+// profile) and /plan (nav_msgs/Path), transient local, and ~/status — a failure is a
+// status with its reason, never an empty or stale trajectory. It replans from the current
+// state on a new goal, when a new map puts an obstacle within the rover's half width of
+// the rest of the trajectory, when the rover strays from it by more than
+// replan_tracking_error_m, and when power_budget releases a hold; while a hold is
+// requested it publishes a waiting trajectory at the current pose.
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -14,6 +18,7 @@
 #include "rtgnav_msgs/msg/power_status.hpp"
 #include "rtgnav_msgs/msg/spline_trajectory.hpp"
 #include "rtgnav_msgs/msg/terrain_map.hpp"
+#include "rtgnav_planner/distance_field.hpp"
 #include "rtgnav_planner/planner.hpp"
 
 namespace rtgnav_planner {
@@ -52,6 +57,8 @@ class PlannerComponent : public Node {
     config_.waypoint_spacing_m = declare_parameter<double>("waypoint_spacing_m", config_.waypoint_spacing_m);
     config_.optimizer.weight_time = declare_parameter<double>("weight_time", config_.optimizer.weight_time);
     power_sample_period_s_ = declare_parameter<double>("power_sample_period_s", 0.1);
+    replan_tracking_error_m_ = declare_parameter<double>("replan_tracking_error_m", 1.0);
+    replan_min_interval_s_ = declare_parameter<double>("replan_min_interval_s", 1.0);
 
     trajectory_publisher_ = create_publisher<rtgnav_msgs::msg::SplineTrajectory>("/trajectory", TransientLocalQoS(1));
     path_publisher_ = create_publisher<nav_msgs::msg::Path>("/plan", TransientLocalQoS(1));
@@ -59,16 +66,37 @@ class PlannerComponent : public Node {
     map_subscription_ = create_subscription<rtgnav_msgs::msg::TerrainMap>(
         "/terrain/map", TransientLocalQoS(1), [this](std::shared_ptr<const rtgnav_msgs::msg::TerrainMap> map) {
           map_ = std::move(map);
-          if (pending_goal_) plan();
+          if (pending_goal_) {
+            plan();
+          } else if (active_ && may_replan() && corridor_blocked()) {
+            RTGNAV_INFO(get_logger(), "replanning: the new map blocks the trajectory");
+            plan();
+          }
         });
     odom_subscription_ = create_subscription<nav_msgs::msg::Odometry>(
         "/odom", SensorDataQoS(), [this](std::shared_ptr<const nav_msgs::msg::Odometry> odom) {
           odom_ = std::move(odom);
-          if (pending_goal_ && map_) plan();
+          if (pending_goal_ && map_) {
+            plan();
+          } else if (active_ && may_replan() && tracking_error_m() > replan_tracking_error_m_) {
+            RTGNAV_INFO(get_logger(), "replanning: %.2f m off the trajectory", tracking_error_m());
+            plan();
+          }
+        });
+    power_subscription_ = create_subscription<rtgnav_msgs::msg::PowerStatus>(
+        "/power/status", QoS(10), [this](const rtgnav_msgs::msg::PowerStatus& status) {
+          if (status.hold_requested() && !holding_) {
+            holding_ = true;
+            hold();
+          } else if (!status.hold_requested() && holding_) {
+            holding_ = false;
+            if (has_goal_) plan();  // released: on to the goal from where the rover is
+          }
         });
     goal_subscription_ = create_subscription<geometry_msgs::msg::PoseStamped>(
         "/goal_pose", TransientLocalQoS(1), [this](const geometry_msgs::msg::PoseStamped& goal) {
           goal_ = goal;
+          has_goal_ = true;
           pending_goal_ = true;
           plan();
         });
@@ -93,7 +121,64 @@ class PlannerComponent : public Node {
     if (state == Status::STATE_FAILED) RTGNAV_WARN(get_logger(), "no plan: %s", reason.c_str());
   }
 
+  // Replans for tracking or map changes at most every replan_min_interval_s (each takes
+  // tens to hundreds of milliseconds).
+  bool may_replan() const { return (now() - active_start_).seconds() >= replan_min_interval_s_; }
+
+  // Where the active trajectory says the rover should be now.
+  Eigen::Vector3d planned_now() const {
+    return active_->position(std::max(0.0, (now() - active_start_).seconds() - active_wait_s_));
+  }
+
+  double tracking_error_m() const {
+    if (!active_ || !odom_) return 0.0;
+    const Eigen::Vector3d expected = planned_now();
+    return std::hypot(odom_->pose().pose().position().x() - expected.x(),
+                      odom_->pose().pose().position().y() - expected.y());
+  }
+
+  // Does the new map put an obstacle within half the rover's width of what is left to drive?
+  bool corridor_blocked() const {
+    const terrain::TerrainGrid grid = grid_from(*map_);
+    if (!grid.has_layer("traversability")) return false;
+    const terrain::TerrainGrid clearance = planner::clearance_map(grid);
+    const double from = std::max(0.0, (now() - active_start_).seconds() - active_wait_s_);
+    for (double t = from; t <= active_->duration(); t += 0.25) {
+      const Eigen::Vector3d p = active_->position(t);
+      if (grid.contains(p.x(), p.y()) && clearance.height(p.x(), p.y()) < 0.5 * power_.rover.footprint_width_m) {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // A waiting trajectory at the current pose while power_budget holds the rover.
+  void hold() {
+    if (!odom_) return;
+    const auto& pose = odom_->pose().pose();
+    auto message = std::make_unique<rtgnav_msgs::msg::SplineTrajectory>();
+    message->header().stamp(now().to_msg());
+    message->header().frame_id("map");
+    message->start_time(now().to_msg());
+    message->trajectory_id(++trajectory_id_);
+    const double coefficients[3] = {pose.position().x(), pose.position().y(), yaw_of(pose.orientation())};
+    message->piece_durations_s().push_back(3600.0);  // until released
+    message->piece_is_wait().push_back(true);
+    for (int k = 0; k < 6; ++k) {
+      message->coefficients_x().push_back(k == 0 ? coefficients[0] : 0.0);
+      message->coefficients_y().push_back(k == 0 ? coefficients[1] : 0.0);
+      message->coefficients_yaw().push_back(k == 0 ? coefficients[2] : 0.0);
+    }
+    message->power_sample_period_s(power_sample_period_s_);
+    message->planned_power_w().push_back(power_.rover.base_load.total_w());
+    message->power_limit_w(power_.nominal_limit_w());
+    trajectory_publisher_->publish(std::move(message));
+    active_.reset();
+    publish_status(Status::STATE_WAITING, "holding: power_budget asks to recharge");
+  }
+
   void plan() {
+    if (holding_) return;  // the hold's waiting trajectory stands until released
     if (!map_ || !odom_) {
       publish_status(Status::STATE_WAITING, !map_ ? "no terrain map yet" : "no odometry yet");
       return;
@@ -112,10 +197,14 @@ class PlannerComponent : public Node {
       request.goal_pose = {goal_.pose().position().x(), goal_.pose().position().y(), yaw_of(goal_.pose().orientation())};
       const planner::Plan plan = planner::plan_trajectory(grid, mapper, power_, request, mode_, config_);
       publish_plan(plan, mapper);
+      active_ = plan.trajectory;
+      active_start_ = now();
+      active_wait_s_ = plan.wait_s;
       publish_status(Status::STATE_PLANNED, "", &plan);
       RTGNAV_INFO(get_logger(), "planned %.1f m in %.0f ms: %.1f s, peak %.1f W of %.1f W", plan.length_m,
                   plan.planning_time_ms, plan.duration_s, plan.planned_peak_w, plan.power_limit_w);
     } catch (const std::exception& error) {
+      active_.reset();
       publish_status(Status::STATE_FAILED, error.what());
     }
   }
@@ -184,6 +273,11 @@ class PlannerComponent : public Node {
   planner::PlannerMode mode_ = planner::PlannerMode::Energy;
   planner::PlannerConfig config_;
   double power_sample_period_s_ = 0.1;
+  double replan_tracking_error_m_ = 1.0, replan_min_interval_s_ = 1.0;
+  std::optional<planner::QuinticSpline<3>> active_;  // the trajectory being followed
+  Time active_start_;
+  double active_wait_s_ = 0;
+  bool has_goal_ = false, holding_ = false;
   std::shared_ptr<const rtgnav_msgs::msg::TerrainMap> map_;
   std::shared_ptr<const nav_msgs::msg::Odometry> odom_;
   geometry_msgs::msg::PoseStamped goal_;
@@ -195,6 +289,7 @@ class PlannerComponent : public Node {
   std::shared_ptr<Subscription<rtgnav_msgs::msg::TerrainMap>> map_subscription_;
   std::shared_ptr<Subscription<nav_msgs::msg::Odometry>> odom_subscription_;
   std::shared_ptr<Subscription<geometry_msgs::msg::PoseStamped>> goal_subscription_;
+  std::shared_ptr<Subscription<rtgnav_msgs::msg::PowerStatus>> power_subscription_;
 };
 
 }  // namespace rtgnav_planner

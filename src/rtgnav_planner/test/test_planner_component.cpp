@@ -5,6 +5,7 @@
 #include "nav_msgs/msg/odometry.hpp"
 #include "nav_msgs/msg/path.hpp"
 #include "rtgnav_msgs/msg/planner_status.hpp"
+#include "rtgnav_msgs/msg/power_status.hpp"
 #include "rtgnav_msgs/msg/spline_trajectory.hpp"
 #include "rtgnav_msgs/msg/terrain_map.hpp"
 #include "rtgnav_testing/component_fixture.hpp"
@@ -93,6 +94,46 @@ TEST(PlannerComponent, AGoalInAnObstacleIsAFailureWithItsReasonAndNoTrajectory) 
   }, 2s));
   EXPECT_NE(status.last()->reason().find("is in an obstacle"), std::string::npos) << status.last()->reason();
   EXPECT_EQ(trajectory.count(), 0u) << "never an empty or stale trajectory";
+}
+
+TEST(PlannerComponent, ReplansForANewObstacleAndHoldsWhenPowerBudgetAsks) {
+  ComponentFixture fixture("rtgnav_planner::PlannerComponent");
+  auto& trajectory = fixture.record<rtgnav_msgs::msg::SplineTrajectory>("/trajectory", rtgnav::TransientLocalQoS(1));
+  auto& status = fixture.record<rtgnav_msgs::msg::PlannerStatus>("/planner/status", rtgnav::TransientLocalQoS(1));
+  auto open = flat_map();
+  for (auto& t : open.layers()[1].data()) t = 1.0f;  // no wall
+  fixture.publish("/terrain/map", open, rtgnav::TransientLocalQoS(1));
+  fixture.publish("/odom", at(4, 4), rtgnav::SensorDataQoS());
+  fixture.publish("/goal_pose", goal(16, 4), rtgnav::TransientLocalQoS(1));
+  ASSERT_TRUE(trajectory.wait_for(1, 2s));
+  const uint32_t first = trajectory.last()->trajectory_id();
+  fixture.advance(1s);  // replans for map changes come at most once a second
+  // A boulder appears on the straight line: the corridor is blocked, so it replans.
+  auto blocked = open;
+  for (int row = 18; row < 23; ++row) {
+    for (int col = 48; col < 53; ++col) blocked.layers()[1].data()[size_t(row) * 100 + size_t(col)] = 0.0f;
+  }
+  fixture.publish("/terrain/map", blocked, rtgnav::TransientLocalQoS(1));
+  ASSERT_TRUE(trajectory.wait_for(2, 2s));
+  EXPECT_GT(trajectory.last()->trajectory_id(), first);
+  // The same map again, a second later: nothing in the new corridor, no replan.
+  fixture.advance(1s);
+  fixture.publish("/terrain/map", blocked, rtgnav::TransientLocalQoS(1));
+  fixture.advance(200ms);
+  EXPECT_EQ(trajectory.count(), 2u);
+
+  rtgnav_msgs::msg::PowerStatus power;
+  power.hold_requested(true);
+  fixture.publish("/power/status", power);
+  ASSERT_TRUE(trajectory.wait_for(3, 1s));
+  ASSERT_EQ(trajectory.last()->piece_is_wait().size(), 1u);
+  EXPECT_TRUE(trajectory.last()->piece_is_wait()[0]);
+  EXPECT_EQ(status.last()->state(), rtgnav_msgs::msg::PlannerStatus_Constants::STATE_WAITING);
+  power.hold_requested(false);
+  fixture.publish("/power/status", power);
+  ASSERT_TRUE(trajectory.wait_for(4, 2s));
+  EXPECT_FALSE(trajectory.last()->piece_is_wait()[0]) << "released: on to the goal";
+  EXPECT_EQ(status.last()->state(), rtgnav_msgs::msg::PlannerStatus_Constants::STATE_PLANNED);
 }
 
 }  // namespace
