@@ -69,7 +69,11 @@ std::shared_ptr<Node> ComponentRegistry::create(const std::string& class_name,
     if (found == factories_.end()) throw ComponentNotFoundError("component '" + class_name + "' is not registered");
     factory = found->second;
   }
-  return factory(options);
+  std::shared_ptr<Node> node = factory(options);
+  for (const auto& name : node->parameters().undeclared_overrides()) {
+    RTGNAV_WARN(node->get_logger(), "parameter %s is not a parameter of %s: ignored", name.c_str(), class_name.c_str());
+  }
+  return node;
 }
 
 std::vector<ComponentIndexEntry> find_component_index_entries() {

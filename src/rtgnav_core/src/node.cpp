@@ -83,7 +83,8 @@ std::map<std::string, NodeParameters::Override> Node::collect_overrides(
     for (const auto& path : arguments.params_files) {
       for (const auto& entry : load_parameter_file(path)) {
         if (node_pattern_matches(entry.node_pattern, fqn)) {
-          overrides[entry.name] = {entry.value, path + ":" + std::to_string(entry.line)};
+          const bool wildcard = entry.node_pattern.find('*') != std::string::npos;
+          overrides[entry.name] = {entry.value, path + ":" + std::to_string(entry.line), !wildcard};
         }
       }
     }
@@ -91,7 +92,7 @@ std::map<std::string, NodeParameters::Override> Node::collect_overrides(
       if (!arg.node_name.empty() && arg.node_name != name.name && arg.node_name != fqn) continue;
       const std::string source = "-p " + arg.name + ":=" + arg.yaml_value;
       try {
-        overrides[arg.name] = {ParameterValue::from_yaml(arg.yaml_value), source};
+        overrides[arg.name] = {ParameterValue::from_yaml(arg.yaml_value), source, !arg.node_name.empty()};
       } catch (const std::exception& error) {
         throw ParameterTypeError("bad parameter value in '" + source + "': " + error.what());
       }

@@ -62,6 +62,17 @@ std::vector<std::string> NodeParameters::names() const {
   return result;
 }
 
+std::vector<std::string> NodeParameters::undeclared_overrides() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<std::string> result;
+  for (const auto& entry : overrides_) {
+    if (entry.second.names_this_node && !declared_.count(entry.first)) {
+      result.push_back(entry.first + " (from " + entry.second.source + ")");
+    }
+  }
+  return result;
+}
+
 const ParameterDescriptor& NodeParameters::descriptor(const std::string& name) const {
   std::lock_guard<std::mutex> lock(mutex_);
   auto found = declared_.find(name);

@@ -79,8 +79,25 @@ TEST(NodeParameters, FilesWildcardsOverridesAndPrecedence) {
   EXPECT_EQ(node.declare_parameter<int64_t>("not_in_file", 7), 7);
   EXPECT_FALSE(node.get_parameter_as<bool>("use_sim_time"));
 
+  EXPECT_TRUE(node.parameters().undeclared_overrides().empty());
+
   Node elsewhere("talker", "/other", NodeOptions().with_context(context));
   EXPECT_DOUBLE_EQ(elsewhere.declare_parameter<double>("rate_hz", 1.0), 5.0);  // only /** matches
+  EXPECT_TRUE(elsewhere.parameters().undeclared_overrides().empty());  // /** and node-less -p are for anyone
+  std::remove(file.c_str());
+}
+
+TEST(NodeParameters, UndeclaredOverridesNameTheTypoAndItsLine) {
+  const std::string file = write_temp_file(
+      "talker:\n"
+      "  ros__parameters:\n"
+      "    rate_hz: 20.0\n"
+      "    rate_hx: 30.0\n");
+  auto context = intra_context({"--ros-args", "--params-file", file, "-p", "talker:volume:=3"});
+  Node node("talker", NodeOptions().with_context(context));
+  node.declare_parameter<double>("rate_hz", 1.0);
+  EXPECT_EQ(node.parameters().undeclared_overrides(),
+            (std::vector<std::string>{"rate_hx (from " + file + ":4)", "volume (from -p volume:=3)"}));
   std::remove(file.c_str());
 }
 

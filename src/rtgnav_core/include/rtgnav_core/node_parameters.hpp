@@ -39,6 +39,7 @@ class NodeParameters {
   struct Override {
     ParameterValue value;
     std::string source;  // "FILE:LINE", "-p name:=value" or "NodeOptions"
+    bool names_this_node = true;  // false for wildcard ("/**") or node-less overrides
   };
 
   // `node` names the node in error messages ("/ns/talker").
@@ -53,6 +54,10 @@ class NodeParameters {
   ParameterValue get(const std::string& name) const;  // throws ParameterNotDeclaredError
   std::vector<std::string> names() const;
   const ParameterDescriptor& descriptor(const std::string& name) const;
+
+  // Overrides addressed to this node by name that it never declared (a typo in a
+  // parameter file is otherwise silent): "name (from SOURCE)".
+  std::vector<std::string> undeclared_overrides() const;
 
   // Validates against type, read-only, range and the on-set callbacks; applies if valid.
   SetParametersResult set(const Parameter& parameter);

@@ -1,0 +1,11 @@
+# planner parameters (ROS 2 parameter file), for the paper's rover:
+#   install/rtgnav_planner/lib/rtgnav_planner/planner --ros-args --params-file config/planner.yaml
+planner:
+  ros__parameters:
+    mode: energy                  # energy | baseline (no power term) | speedcap (baseline, v_max lowered until it fits)
+    power_config_file: ""         # a rover.yaml-style file; empty: the paper's rover (config/rover.yaml's values)
+    waypoint_spacing_m: 3.0       # front-end path resampled to one spline piece per ~3 m
+    weight_time: 20.0             # rho_T: cost per second of duration against energy and smoothness
+    power_sample_period_s: 0.1    # /trajectory's planned power profile
+    replan_tracking_error_m: 1.0  # replan from the current state past this distance from the trajectory
+    replan_min_interval_s: 1.0    # at most one map- or tracking-triggered replan per interval (each takes 0.1-0.8 s)
