@@ -57,10 +57,16 @@ TrajectoryObjective::SampleCost TrajectoryObjective::sample_cost(const Eigen::Ve
   cost.value += config_.weight_nonholonomy * v_lat * v_lat;
   cost.d_velocity += config_.weight_nonholonomy * 2 * v_lat * Eigen::Vector3d(-s, c, 0);
   cost.d_position.z() += config_.weight_nonholonomy * 2 * v_lat * (-v.x() * c - v.y() * s);
-  // Speed (projected), longitudinal and lateral acceleration, yaw rate: cubic hinges.
-  const Hinge speed = cubic_hinge(v.x() * v.x() + v.y() * v.y() - limits.v_max_m_s * limits.v_max_m_s);
+  // The terrain under the rover: its pitch sets the body speed, its attitude the tilt limit.
+  const terrain::SurfacePose pose = terrain_.pose(p.x(), p.y(), p.z());
+  // Body speed v_B = v_G / cos(phi) (what the wheels drive and the rover's v_max bounds),
+  // longitudinal and lateral acceleration, yaw rate: cubic hinges.
+  const double cos_pitch = std::cos(pose.pitch_rad), ground_speed_sq = v.x() * v.x() + v.y() * v.y();
+  const Hinge speed = cubic_hinge(ground_speed_sq / (cos_pitch * cos_pitch) - limits.v_max_m_s * limits.v_max_m_s);
   cost.value += config_.weight_limits * speed.value;
-  cost.d_velocity += config_.weight_limits * speed.derivative * Eigen::Vector3d(2 * v.x(), 2 * v.y(), 0);
+  cost.d_velocity += config_.weight_limits * speed.derivative / (cos_pitch * cos_pitch) * Eigen::Vector3d(2 * v.x(), 2 * v.y(), 0);
+  cost.d_position += config_.weight_limits * speed.derivative * 2 * ground_speed_sq * std::sin(pose.pitch_rad) /
+                     (cos_pitch * cos_pitch * cos_pitch) * pose.d_pitch;
   const double a_lon = a.x() * c + a.y() * s, a_lat = -a.x() * s + a.y() * c;
   const Hinge lon = cubic_hinge(a_lon * a_lon - limits.a_lon_max_m_s2 * limits.a_lon_max_m_s2);
   const Hinge lat = cubic_hinge(a_lat * a_lat - limits.a_lat_max_m_s2 * limits.a_lat_max_m_s2);
@@ -73,8 +79,7 @@ TrajectoryObjective::SampleCost TrajectoryObjective::sample_cost(const Eigen::Ve
   cost.value += config_.weight_limits * yaw_rate.value;
   cost.d_velocity.z() += config_.weight_limits * yaw_rate.derivative * 2 * v.z();
 
-  // The terrain under the rover: attitude limit and risk.
-  const terrain::SurfacePose pose = terrain_.pose(p.x(), p.y(), p.z());
+  // Attitude limit, clearance and risk.
   const Hinge tilt = cubic_hinge(pose.attitude_rad - limits.tilt_max_deg * M_PI / 180);
   cost.value += config_.weight_limits * tilt.value;
   cost.d_position += config_.weight_limits * tilt.derivative * pose.d_attitude;

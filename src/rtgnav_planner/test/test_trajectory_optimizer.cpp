@@ -44,6 +44,7 @@ TEST(TrajectoryObjective, GradientMatchesCentralDifferencesThroughTheRealCode) {
   const terrain::SurfaceMapper terrain(grid);
   power::PowerConfig power;
   power.sources.limit_w = 150.0;
+  power.rover.limits.v_max_m_s = 0.6;  // below the 0.8 m/s guess: the body-speed hinge is active on the slope
   TrajectoryProblem problem = straight(5, 20, 4, 0.8);
   problem.waypoints[1].y() += 0.4;   // off the straight line: nonholonomy and yaw terms active
   problem.waypoints[2].z() += 0.2;

@@ -46,7 +46,9 @@ int bench_planner(bool json, int trials) {
         times_ms[length].push_back(plan.planning_time_ms);
         ratios[length].push_back(plan.duration_s / plan.lower_bound_s);
       } catch (const std::exception& error) {
-        std::fprintf(stderr, "route %.0f m, seed %d: %s\n", length, trial, error.what());
+        // On its own line, after the progress line it interrupts; the generator's seed.
+        std::fprintf(stderr, "%sroute %.0f m, seed %llu: %s\n", json ? "" : "\n", length,
+                     static_cast<unsigned long long>(p.seed), error.what());
       }
       if (!json) std::fprintf(stderr, "\rroute %.0f m: trial %d/%d", length, trial + 1, trials);
     }
