@@ -20,8 +20,15 @@ Hinge cubic_hinge(double g) {
   return {g * g * g, 3 * g * g};
 }
 
-// t^k and its first two derivatives' coefficients for the chain rule through a piece.
-double power_of(double t, int k) { return k <= 0 ? (k == 0 ? 1.0 : 0.0) : std::pow(t, k); }
+// t^0 .. t^5 by multiplication (std::pow was 7 % of planning time); t^k for k < 0 is 0,
+// so k * t^(k-1) and its kin need no special case at k = 0.
+struct TimePowers {
+  explicit TimePowers(double t) {
+    for (int k = 1; k < 6; ++k) values[k] = values[k - 1] * t;
+  }
+  double operator()(int k) const { return k < 0 ? 0.0 : values[k]; }
+  double values[6] = {1, 0, 0, 0, 0, 0};
+};
 
 }  // namespace
 
@@ -140,21 +147,22 @@ double TrajectoryObjective::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* 
       // Trapezoid rule over the piece: sample j at t = (j / K) T, weight (T / K) w_j.
       const double fraction = double(j) / samples, t = fraction * T;
       const double w = (j == 0 || j == samples) ? 0.5 : 1.0;
+      const TimePowers t_pow(t);
       Eigen::Vector3d p = Eigen::Vector3d::Zero(), v = p, a = p, jerk = p;
       for (int k = 0; k < 6; ++k) {
         const Eigen::Vector3d ck = c.row(k).transpose();
-        p += power_of(t, k) * ck;
-        v += k * power_of(t, k - 1) * ck;
-        a += k * (k - 1) * power_of(t, k - 2) * ck;
-        jerk += k * (k - 1) * (k - 2) * power_of(t, k - 3) * ck;
+        p += t_pow(k) * ck;
+        v += k * t_pow(k - 1) * ck;
+        a += k * (k - 1) * t_pow(k - 2) * ck;
+        jerk += k * (k - 1) * (k - 2) * t_pow(k - 3) * ck;
       }
       const SampleCost s = sample_cost(p, v, a);
       const double dt = T / samples;
       total += w * dt * s.value;
       for (int k = 0; k < 6; ++k) {
         d_coefficients[i].row(k) += w * dt *
-                                    (power_of(t, k) * s.d_position + k * power_of(t, k - 1) * s.d_velocity +
-                                     k * (k - 1) * power_of(t, k - 2) * s.d_acceleration)
+                                    (t_pow(k) * s.d_position + k * t_pow(k - 1) * s.d_velocity +
+                                     k * (k - 1) * t_pow(k - 2) * s.d_acceleration)
                                         .transpose();
       }
       // T moves both the sample's time (t = fraction T) and its weight (dt = T / K).

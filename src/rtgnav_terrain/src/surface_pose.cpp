@@ -16,7 +16,7 @@ struct SurfaceMapper::Fit {
 };
 
 SurfaceMapper::SurfaceMapper(const TerrainGrid& grid, const FootprintSampling& footprint)
-    : grid_(grid), footprint_(footprint) {
+    : grid_(grid), elevation_(grid.elevation()), footprint_(footprint) {
   if (footprint.samples_along < 2 || footprint.samples_across < 2 || !(footprint.length_m > 0) ||
       !(footprint.width_m > 0)) {
     throw std::invalid_argument("footprint: needs length_m, width_m > 0 and at least 2 x 2 samples");
@@ -41,7 +41,7 @@ SurfaceMapper::Fit SurfaceMapper::fit(double x_m, double y_m, double psi_rad) co
   f.d_heights.reserve(offsets_.size());
   for (const Eigen::Vector2d& q : offsets_) {
     const double u = q.x(), w = q.y();
-    const HeightSample s = grid_.sample(x_m + u * cos_psi - w * sin_psi, y_m + u * sin_psi + w * cos_psi);
+    const HeightSample s = grid_.sample(elevation_, x_m + u * cos_psi - w * sin_psi, y_m + u * sin_psi + w * cos_psi);
     // dp/dpsi = R'(psi) q
     const double dpx_dpsi = -u * sin_psi - w * cos_psi, dpy_dpsi = u * cos_psi - w * sin_psi;
     const PoseGradient dh(s.dh_dx, s.dh_dy, s.dh_dx * dpx_dpsi + s.dh_dy * dpy_dpsi);

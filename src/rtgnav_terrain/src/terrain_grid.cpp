@@ -1,6 +1,7 @@
 #include "rtgnav_terrain/terrain_grid.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <stdexcept>
 
@@ -43,7 +44,7 @@ bool TerrainGrid::contains(double x_m, double y_m) const {
   return x_m >= origin_m_.x() && y_m >= origin_m_.y() && x_m <= far.x() && y_m <= far.y();
 }
 
-HeightSample TerrainGrid::sample(double x_m, double y_m) const {
+HeightSample TerrainGrid::sample(const Layer& z, double x_m, double y_m) const {
   // Continuous node coordinates, clamped to the grid: outside, the nearest edge value.
   const double u = (x_m - origin_m_.x()) / resolution_m_;
   const double v = (y_m - origin_m_.y()) / resolution_m_;
@@ -54,7 +55,7 @@ HeightSample TerrainGrid::sample(double x_m, double y_m) const {
   const size_t col = std::min(static_cast<size_t>(cu), cols_ - 2);
   const size_t row = std::min(static_cast<size_t>(cv), rows_ - 2);
   const double fu = cu - static_cast<double>(col), fv = cv - static_cast<double>(row);
-  const Layer& z = elevation();
+  assert(z.rows() == static_cast<Eigen::Index>(rows_) && z.cols() == static_cast<Eigen::Index>(cols_));
   const auto r = static_cast<Eigen::Index>(row), c = static_cast<Eigen::Index>(col);
   const double z00 = z(r, c), z10 = z(r, c + 1), z01 = z(r + 1, c), z11 = z(r + 1, c + 1);
   HeightSample s;

@@ -65,6 +65,7 @@ class SurfaceMapper {
   Fit fit(double x_m, double y_m, double psi_rad) const;
 
   const TerrainGrid& grid_;
+  const Layer& elevation_;
   FootprintSampling footprint_;
   std::vector<Eigen::Vector2d> offsets_;  // (u_k, w_k)
   double sum_u2_ = 0, sum_w2_ = 0;

@@ -45,7 +45,10 @@ class TerrainGrid {
   // Bilinear height and gradient; points outside the grid take the nearest edge's value
   // (and a zero gradient across it).
   double height(double x_m, double y_m) const { return sample(x_m, y_m).height_m; }
-  HeightSample sample(double x_m, double y_m) const;
+  HeightSample sample(double x_m, double y_m) const { return sample(elevation(), x_m, y_m); }
+  // The same for a layer of this grid's shape, looked up once by callers in hot loops
+  // (a layer lookup is a string-keyed map search).
+  HeightSample sample(const Layer& layer, double x_m, double y_m) const;
 
   // Named layers over the same grid.
   Layer& add_layer(const std::string& name, float fill = 0.0f);
