@@ -65,7 +65,7 @@ TrajectoryObjective::SampleCost TrajectoryObjective::sample_cost(const Eigen::Ve
   cost.d_velocity += config_.weight_nonholonomy * 2 * v_lat * Eigen::Vector3d(-s, c, 0);
   cost.d_position.z() += config_.weight_nonholonomy * 2 * v_lat * (-v.x() * c - v.y() * s);
   // The terrain under the rover: its pitch sets the body speed, its attitude the tilt limit.
-  const terrain::SurfacePose pose = terrain_.pose(p.x(), p.y(), p.z());
+  const auto [pose, risk] = terrain_.pose_and_risk(p.x(), p.y(), p.z());
   // Body speed v_B = v_G / cos(phi) (what the wheels drive and the rover's v_max bounds),
   // longitudinal and lateral acceleration, yaw rate: cubic hinges.
   const double cos_pitch = std::cos(pose.pitch_rad), ground_speed_sq = v.x() * v.x() + v.y() * v.y();
@@ -96,7 +96,6 @@ TrajectoryObjective::SampleCost TrajectoryObjective::sample_cost(const Eigen::Ve
     cost.value += config_.weight_clearance * close.value;
     cost.d_position -= config_.weight_clearance * close.derivative * Eigen::Vector3d(distance.dh_dx, distance.dh_dy, 0);
   }
-  const terrain::SurfaceRisk risk = terrain_.risk(p.x(), p.y(), p.z());
   cost.value += config_.weight_risk * (risk.slope_rad * risk.slope_rad + risk.step_m * risk.step_m);
   cost.d_position += config_.weight_risk * (2 * risk.slope_rad * risk.d_slope + 2 * risk.step_m * risk.d_step);
 

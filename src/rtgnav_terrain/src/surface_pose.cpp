@@ -58,7 +58,19 @@ SurfaceMapper::Fit SurfaceMapper::fit(double x_m, double y_m, double psi_rad) co
 }
 
 SurfacePose SurfaceMapper::pose(double x_m, double y_m, double psi_rad) const {
+  return pose_from(fit(x_m, y_m, psi_rad), psi_rad);
+}
+
+SurfaceRisk SurfaceMapper::risk(double x_m, double y_m, double psi_rad) const {
+  return risk_from(fit(x_m, y_m, psi_rad));
+}
+
+std::pair<SurfacePose, SurfaceRisk> SurfaceMapper::pose_and_risk(double x_m, double y_m, double psi_rad) const {
   const Fit f = fit(x_m, y_m, psi_rad);
+  return {pose_from(f, psi_rad), risk_from(f)};
+}
+
+SurfacePose SurfaceMapper::pose_from(const Fit& f, double psi_rad) const {
   const double a = f.alpha, b = f.beta;
   SurfacePose p;
   p.height_m = f.c;
@@ -103,8 +115,7 @@ SurfacePose SurfaceMapper::pose(double x_m, double y_m, double psi_rad) const {
   return p;
 }
 
-SurfaceRisk SurfaceMapper::risk(double x_m, double y_m, double psi_rad) const {
-  const Fit f = fit(x_m, y_m, psi_rad);
+SurfaceRisk SurfaceMapper::risk_from(const Fit& f) const {
   SurfaceRisk r;
   const double s = std::hypot(f.alpha, f.beta);
   r.slope_rad = std::atan(s);

@@ -128,4 +128,22 @@ TEST(SurfacePose, StepUnderTheFootprintIsMeasured) {
   EXPECT_LT(SurfaceMapper(grid).risk(5.0, 10.0, 0.0).step_m, 1e-6);
 }
 
+TEST(SurfacePose, PoseAndRiskFromOneFitEqualEachAlone) {
+  const TerrainGrid grid = grid_from([](double x, double y) { return 0.1 * x + 0.3 * std::sin(0.7 * x) * std::cos(0.5 * y); });
+  const SurfaceMapper mapper(grid);
+  for (const double psi : {-2.0, 0.0, 0.7}) {
+    const auto [pose, risk] = mapper.pose_and_risk(8.3, 11.1, psi);
+    const SurfacePose pose_alone = mapper.pose(8.3, 11.1, psi);
+    const SurfaceRisk risk_alone = mapper.risk(8.3, 11.1, psi);
+    EXPECT_EQ(pose.pitch_rad, pose_alone.pitch_rad);
+    EXPECT_EQ(pose.attitude_rad, pose_alone.attitude_rad);
+    EXPECT_EQ(pose.d_pitch, pose_alone.d_pitch);
+    EXPECT_EQ(pose.normal, pose_alone.normal);
+    EXPECT_EQ(risk.step_m, risk_alone.step_m);
+    EXPECT_EQ(risk.roughness_m, risk_alone.roughness_m);
+    EXPECT_EQ(risk.d_slope, risk_alone.d_slope);
+    EXPECT_GT(risk.roughness_m, 0.0);  // the check compares something
+  }
+}
+
 }  // namespace

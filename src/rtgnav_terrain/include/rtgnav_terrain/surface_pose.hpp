@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <utility>
 #include <vector>
 
 #include "rtgnav_terrain/terrain_grid.hpp"
@@ -58,11 +59,15 @@ class SurfaceMapper {
   SurfaceMapper(const TerrainGrid& grid, const FootprintSampling& footprint = {});
   SurfacePose pose(double x_m, double y_m, double psi_rad) const;
   SurfaceRisk risk(double x_m, double y_m, double psi_rad) const;
+  // Both from one plane fit (the fit is most of their cost): for callers that need both.
+  std::pair<SurfacePose, SurfaceRisk> pose_and_risk(double x_m, double y_m, double psi_rad) const;
   const FootprintSampling& footprint() const { return footprint_; }
 
  private:
   struct Fit;
   Fit fit(double x_m, double y_m, double psi_rad) const;
+  SurfacePose pose_from(const Fit& f, double psi_rad) const;
+  SurfaceRisk risk_from(const Fit& f) const;
 
   const TerrainGrid& grid_;
   const Layer& elevation_;
