@@ -102,6 +102,7 @@ Plan plan_trajectory(const terrain::TerrainGrid& map, const terrain::SurfaceMapp
   problem.clearance = &clearance;
   problem.start.position = request.start_pose;
   problem.start.velocity = request.start_velocity;
+  problem.start.acceleration = request.start_acceleration;
   problem.end.position = request.goal_pose;
   double previous_heading = request.start_pose.z();
   for (size_t i = 1; i + 1 < points.size(); ++i) {

@@ -6,6 +6,7 @@
 // the rest of the trajectory, when the rover strays from it by more than
 // replan_tracking_error_m, and when power_budget releases a hold; while a hold is
 // requested it publishes a waiting trajectory at the current pose.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -125,14 +126,14 @@ class PlannerComponent : public Node {
   // tens to hundreds of milliseconds).
   bool may_replan() const { return (now() - active_start_).seconds() >= replan_min_interval_s_; }
 
-  // Where the active trajectory says the rover should be now.
-  Eigen::Vector3d planned_now() const {
-    return active_->position(std::max(0.0, (now() - active_start_).seconds() - active_wait_s_));
+  // Time into the active trajectory's motion now (0 while it waits at the start).
+  double planned_time_s() const {
+    return std::clamp((now() - active_start_).seconds() - active_wait_s_, 0.0, active_->duration());
   }
 
   double tracking_error_m() const {
     if (!active_ || !odom_) return 0.0;
-    const Eigen::Vector3d expected = planned_now();
+    const Eigen::Vector3d expected = active_->position(planned_time_s());
     return std::hypot(odom_->pose().pose().position().x() - expected.x(),
                       odom_->pose().pose().position().y() - expected.y());
   }
@@ -142,8 +143,7 @@ class PlannerComponent : public Node {
     const terrain::TerrainGrid grid = grid_from(*map_);
     if (!grid.has_layer("traversability")) return false;
     const terrain::TerrainGrid clearance = planner::clearance_map(grid);
-    const double from = std::max(0.0, (now() - active_start_).seconds() - active_wait_s_);
-    for (double t = from; t <= active_->duration(); t += 0.25) {
+    for (double t = planned_time_s(); t <= active_->duration(); t += 0.25) {
       const Eigen::Vector3d p = active_->position(t);
       if (grid.contains(p.x(), p.y()) && clearance.height(p.x(), p.y()) < 0.5 * power_.rover.footprint_width_m) {
         return true;
@@ -188,12 +188,21 @@ class PlannerComponent : public Node {
       const terrain::TerrainGrid grid = grid_from(*map_);
       const terrain::SurfaceMapper mapper(grid, {power_.rover.footprint_length_m, power_.rover.footprint_width_m, 5, 7});
       planner::PlanRequest request;
-      const auto& pose = odom_->pose().pose();
-      request.start_pose = {pose.position().x(), pose.position().y(), yaw_of(pose.orientation())};
-      // Start from the rover's motion (projected): continuous in velocity.
-      const double v = odom_->twist().twist().linear().x();
-      request.start_velocity = {v * std::cos(request.start_pose.z()), v * std::sin(request.start_pose.z()),
-                                odom_->twist().twist().angular().z()};
+      if (active_ && tracking_error_m() <= replan_tracking_error_m_) {
+        // The rover follows the active trajectory: start from its state now, so the new
+        // one is continuous in velocity and acceleration for the controller.
+        const double t = planned_time_s();
+        request.start_pose = active_->position(t);
+        request.start_velocity = active_->velocity(t);
+        request.start_acceleration = active_->acceleration(t);
+      } else {
+        // From the rover's odometry (projected velocity, acceleration unknown: zero).
+        const auto& pose = odom_->pose().pose();
+        request.start_pose = {pose.position().x(), pose.position().y(), yaw_of(pose.orientation())};
+        const double v = odom_->twist().twist().linear().x();
+        request.start_velocity = {v * std::cos(request.start_pose.z()), v * std::sin(request.start_pose.z()),
+                                  odom_->twist().twist().angular().z()};
+      }
       request.goal_pose = {goal_.pose().position().x(), goal_.pose().position().y(), yaw_of(goal_.pose().orientation())};
       const planner::Plan plan = planner::plan_trajectory(grid, mapper, power_, request, mode_, config_);
       publish_plan(plan, mapper);

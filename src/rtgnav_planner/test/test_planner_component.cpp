@@ -1,6 +1,8 @@
 // planner in isolation: a map, odometry and a goal in; /trajectory, /plan and the status out.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "geometry_msgs/msg/pose_stamped.hpp"
 #include "nav_msgs/msg/odometry.hpp"
 #include "nav_msgs/msg/path.hpp"
@@ -34,6 +36,23 @@ rtgnav_msgs::msg::TerrainMap flat_map() {
   map.layers().push_back(traversability);
   return map;
 }
+
+// d^order x / dt^order of a published trajectory at t seconds after its start_time.
+double x_derivative(const rtgnav_msgs::msg::SplineTrajectory& trajectory, double t, int order) {
+  size_t piece = 0;
+  while (piece + 1 < trajectory.piece_durations_s().size() && t > trajectory.piece_durations_s()[piece]) {
+    t -= trajectory.piece_durations_s()[piece++];
+  }
+  double value = 0;
+  for (int k = order; k < 6; ++k) {
+    double factor = 1;
+    for (int j = 0; j < order; ++j) factor *= k - j;
+    value += factor * trajectory.coefficients_x()[6 * piece + size_t(k)] * std::pow(t, k - order);
+  }
+  return value;
+}
+
+double seconds(const builtin_interfaces::msg::Time& stamp) { return stamp.sec() + 1e-9 * stamp.nanosec(); }
 
 nav_msgs::msg::Odometry at(double x, double y) {
   nav_msgs::msg::Odometry odom;
@@ -116,6 +135,17 @@ TEST(PlannerComponent, ReplansForANewObstacleAndHoldsWhenPowerBudgetAsks) {
   fixture.publish("/terrain/map", blocked, rtgnav::TransientLocalQoS(1));
   ASSERT_TRUE(trajectory.wait_for(2, 2s));
   EXPECT_GT(trajectory.last()->trajectory_id(), first);
+  {
+    // Continuous in velocity and acceleration: the replan starts from the old trajectory's
+    // state at the replan time (the rover, still reported at the start, is within 1 m).
+    const auto old_trajectory = trajectory.all()[0], replanned = trajectory.all()[1];
+    const double elapsed_s = seconds(replanned->start_time()) - seconds(old_trajectory->start_time());
+    ASSERT_GT(elapsed_s, 0.9);
+    const double old_speed = x_derivative(*old_trajectory, elapsed_s, 1);
+    ASSERT_GT(old_speed, 0.1) << "the old trajectory is under way at the replan time";
+    EXPECT_NEAR(x_derivative(*replanned, 0, 1), old_speed, 0.05);
+    EXPECT_NEAR(x_derivative(*replanned, 0, 2), x_derivative(*old_trajectory, elapsed_s, 2), 0.05);
+  }
   // The same map again, a second later: nothing in the new corridor, no replan.
   fixture.advance(1s);
   fixture.publish("/terrain/map", blocked, rtgnav::TransientLocalQoS(1));

@@ -34,6 +34,7 @@ struct PlannerConfig {
 struct PlanRequest {
   Eigen::Vector3d start_pose{0, 0, 0};      // x, y, yaw
   Eigen::Vector3d start_velocity{0, 0, 0};  // projected xdot, ydot, yaw rate
+  Eigen::Vector3d start_acceleration{0, 0, 0};  // xddot, yddot, yaw acceleration
   Eigen::Vector3d goal_pose{0, 0, 0};       // reached at rest
 };
 
