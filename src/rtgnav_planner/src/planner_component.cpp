@@ -66,7 +66,13 @@ class PlannerComponent : public Node {
     status_publisher_ = create_publisher<rtgnav_msgs::msg::PlannerStatus>("~/status", TransientLocalQoS(1));
     map_subscription_ = create_subscription<rtgnav_msgs::msg::TerrainMap>(
         "/terrain/map", TransientLocalQoS(1), [this](std::shared_ptr<const rtgnav_msgs::msg::TerrainMap> map) {
-          map_ = std::move(map);
+          // Converted once here: the corridor check and every plan on it share the grid.
+          try {
+            map_ = std::make_shared<const terrain::TerrainGrid>(grid_from(*map));
+          } catch (const std::exception& error) {  // the last good map stays
+            publish_status(Status::STATE_FAILED, std::string("bad terrain map: ") + error.what());
+            return;
+          }
           if (pending_goal_) {
             plan();
           } else if (active_ && may_replan() && corridor_blocked()) {
@@ -140,7 +146,7 @@ class PlannerComponent : public Node {
 
   // Does the new map put an obstacle within half the rover's width of what is left to drive?
   bool corridor_blocked() const {
-    const terrain::TerrainGrid grid = grid_from(*map_);
+    const terrain::TerrainGrid& grid = *map_;
     if (!grid.has_layer("traversability")) return false;
     const terrain::TerrainGrid clearance = planner::clearance_map(grid);
     for (double t = planned_time_s(); t <= active_->duration(); t += 0.25) {
@@ -185,7 +191,8 @@ class PlannerComponent : public Node {
     }
     pending_goal_ = false;
     try {
-      const terrain::TerrainGrid grid = grid_from(*map_);
+      const std::shared_ptr<const terrain::TerrainGrid> map = map_;  // alive for the mapper's references
+      const terrain::TerrainGrid& grid = *map;
       const terrain::SurfaceMapper mapper(grid, {power_.rover.footprint_length_m, power_.rover.footprint_width_m, 5, 7});
       planner::PlanRequest request;
       if (active_ && tracking_error_m() <= replan_tracking_error_m_) {
@@ -287,7 +294,7 @@ class PlannerComponent : public Node {
   Time active_start_;
   double active_wait_s_ = 0;
   bool has_goal_ = false, holding_ = false;
-  std::shared_ptr<const rtgnav_msgs::msg::TerrainMap> map_;
+  std::shared_ptr<const terrain::TerrainGrid> map_;
   std::shared_ptr<const nav_msgs::msg::Odometry> odom_;
   geometry_msgs::msg::PoseStamped goal_;
   bool pending_goal_ = false;

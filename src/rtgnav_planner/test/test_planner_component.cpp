@@ -115,6 +115,29 @@ TEST(PlannerComponent, AGoalInAnObstacleIsAFailureWithItsReasonAndNoTrajectory) 
   EXPECT_EQ(trajectory.count(), 0u) << "never an empty or stale trajectory";
 }
 
+TEST(PlannerComponent, AMalformedMapIsAFailureAndTheLastGoodMapStays) {
+  ComponentFixture fixture("rtgnav_planner::PlannerComponent");
+  auto& trajectory = fixture.record<rtgnav_msgs::msg::SplineTrajectory>("/trajectory", rtgnav::TransientLocalQoS(1));
+  auto& status = fixture.record<rtgnav_msgs::msg::PlannerStatus>("/planner/status", rtgnav::TransientLocalQoS(1));
+  auto open = flat_map();
+  for (auto& t : open.layers()[1].data()) t = 1.0f;  // no wall
+  fixture.publish("/terrain/map", open, rtgnav::TransientLocalQoS(1));
+  fixture.publish("/odom", at(4, 4), rtgnav::SensorDataQoS());
+  fixture.publish("/goal_pose", goal(16, 4), rtgnav::TransientLocalQoS(1));
+  ASSERT_TRUE(trajectory.wait_for(1, 2s));
+  auto truncated = open;
+  truncated.layers()[1].data().pop_back();
+  fixture.publish("/terrain/map", truncated, rtgnav::TransientLocalQoS(1));
+  ASSERT_TRUE(status.wait_until([](const auto& s) {
+    return s.state() == rtgnav_msgs::msg::PlannerStatus_Constants::STATE_FAILED;
+  }, 2s));
+  EXPECT_NE(status.last()->reason().find("bad terrain map"), std::string::npos) << status.last()->reason();
+  // A new goal is planned on the good map that came first.
+  fixture.publish("/goal_pose", goal(16, 6), rtgnav::TransientLocalQoS(1));
+  ASSERT_TRUE(trajectory.wait_for(2, 2s));
+  EXPECT_EQ(status.last()->state(), rtgnav_msgs::msg::PlannerStatus_Constants::STATE_PLANNED);
+}
+
 TEST(PlannerComponent, ReplansForANewObstacleAndHoldsWhenPowerBudgetAsks) {
   ComponentFixture fixture("rtgnav_planner::PlannerComponent");
   auto& trajectory = fixture.record<rtgnav_msgs::msg::SplineTrajectory>("/trajectory", rtgnav::TransientLocalQoS(1));
