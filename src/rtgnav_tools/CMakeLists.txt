@@ -14,6 +14,7 @@ find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 add_executable(rtgnav src/main.cpp src/bench_perception.cpp src/bench_planner.cpp src/plan_command.cpp
+  src/planner_map.cpp
   src/scenario_world.cpp)
 target_link_libraries(rtgnav PRIVATE rtgnav_perception::rtgnav_perception rtgnav_sim::rtgnav_sim
   rtgnav_terrain::rtgnav_terrain rtgnav_planner::rtgnav_planner rtgnav_power::rtgnav_power CLI11::CLI11 yaml-cpp)

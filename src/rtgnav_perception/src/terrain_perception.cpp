@@ -86,13 +86,14 @@ ScanResult TerrainPerception::add_scan(const PointCloudView& view, const Eigen::
     return result;
   }
   auto start = Clock::now();
-  Cloud raw, valid;
-  to_pcl(view, *layout, raw);
+  // One cloud, NaN and infinite points dropped in place: no copy before the filters.
+  auto valid = std::make_shared<Cloud>();
+  to_pcl(view, *layout, *valid);
   std::vector<int> kept_indices;
-  pcl::removeNaNFromPointCloud(raw, valid, kept_indices);  // NaN and infinite points
-  result.points_valid = valid.size();
+  pcl::removeNaNFromPointCloud(*valid, *valid, kept_indices);
+  result.points_valid = valid->size();
   result.timings.convert_ms = elapsed_ms(start);
-  if (valid.empty()) {
+  if (valid->empty()) {
     result.warning = "cloud ignored: no finite point";
     return result;
   }
@@ -101,7 +102,7 @@ ScanResult TerrainPerception::add_scan(const PointCloudView& view, const Eigen::
   const FilterConfig& f = config_.filter;
   auto cropped = std::make_shared<Cloud>(), thinned = std::make_shared<Cloud>();
   pcl::CropBox<pcl::PointXYZ> band;  // range square and height band around the sensor
-  band.setInputCloud(valid.makeShared());
+  band.setInputCloud(valid);
   band.setMin(Eigen::Vector4f(-f.max_range_m, -f.max_range_m, f.min_height_m, 1));
   band.setMax(Eigen::Vector4f(f.max_range_m, f.max_range_m, f.max_height_m, 1));
   band.filter(*cropped);

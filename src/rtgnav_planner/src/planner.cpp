@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "rtgnav_planner/distance_field.hpp"
-#include <cmath>
 
 namespace rtgnav::planner {
 
@@ -27,10 +26,10 @@ const char* to_string(PlannerMode mode) {
 namespace {
 
 // The battery along the plan: if it falls below the reserve, wait at the start first.
-void add_waiting_if_needed(Plan& plan, const terrain::SurfaceMapper& terrain, const power::PowerConfig& power,
-                           const PlanRequest& request) {
+// `drive` is plan.trajectory's dense evaluation on the real battery.
+void add_waiting_if_needed(Plan& plan, const TrajectoryEvaluation& drive, const terrain::SurfaceMapper& terrain,
+                           const power::PowerConfig& power, const PlanRequest& request) {
   const auto& battery = power.battery;
-  auto drive = evaluate_trajectory(plan.trajectory, terrain, power, 100.0);
   plan.min_soc = drive.profile.min_battery_soc;
   if (plan.min_soc >= battery.reserve) return;
   const auto start_pose = terrain.pose(request.start_pose.x(), request.start_pose.y(), request.start_pose.z());
@@ -59,8 +58,7 @@ void add_waiting_if_needed(Plan& plan, const terrain::SurfaceMapper& terrain, co
     throw PlanningError("the route needs more energy than the battery holds: it would have to start at " +
                         std::to_string(100 * after_wait.battery.soc0) + " % charge");
   }
-  drive = evaluate_trajectory(plan.trajectory, terrain, after_wait, 100.0);
-  plan.min_soc = drive.profile.min_battery_soc;
+  plan.min_soc = evaluate_trajectory(plan.trajectory, terrain, after_wait, 100.0).profile.min_battery_soc;
 }
 
 }  // namespace
@@ -129,7 +127,7 @@ Plan plan_trajectory(const terrain::TerrainGrid& map, const terrain::SurfaceMapp
   }
   plan.trajectory = result.optimized.trajectory;
   plan.exactness_rounds = result.rounds;
-  add_waiting_if_needed(plan, terrain, power, request);
+  add_waiting_if_needed(plan, dense, terrain, power, request);
   plan.planned_peak_w = dense.profile.peak_consumed_w;
   plan.energy_wh = dense.profile.energy_consumed_wh;
   plan.duration_s = plan.trajectory.duration();

@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <map>
 
-#include "rtgnav_perception/traversability.hpp"
 #include "rtgnav_planner/planner.hpp"
 #include "rtgnav_terrain/lunar_terrain.hpp"
+#include "planner_map.hpp"
 
 namespace rtgnav_tools {
 
@@ -29,15 +29,8 @@ int bench_planner(bool json, int trials) {
       const Eigen::Vector3d start(5, 15, 0), goal(5 + length, 15, 0);
       p.keep_clear = {{start.head<2>(), 3.0}, {goal.head<2>(), 3.0}};
       const auto world = terrain::generate_lunar_terrain(p);
-      terrain::TerrainGrid map = terrain::TerrainGrid::covering(world.grid.origin_m(), world.grid.size_m(), 0.2);
-      for (size_t row = 0; row < map.rows(); ++row) {
-        for (size_t col = 0; col < map.cols(); ++col) {
-          const Eigen::Vector2d q = map.node_position(col, row);
-          map.height_at_node(col, row) = float(world.grid.height(q.x(), q.y()));
-        }
-      }
-      perception::update_traversability(map, {}, {0, 0}, {int(map.cols()) - 1, int(map.rows()) - 1});
-      const terrain::SurfaceMapper terrain(world.grid);
+      const terrain::TerrainGrid map = planner_map(world.grid, power.rover);  // as `rtgnav plan` does
+      const terrain::SurfaceMapper terrain(world.grid, rover_footprint(power.rover));
       planner::PlanRequest request;
       request.start_pose = start;
       request.goal_pose = goal;

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <fstream>
 
-#include "rtgnav_perception/traversability.hpp"
 #include "rtgnav_planner/planner.hpp"
+#include "planner_map.hpp"
 #include "scenario_world.hpp"
 
 namespace rtgnav_tools {
@@ -16,23 +16,8 @@ using namespace rtgnav;
 int plan_command(const PlanOptions& options) {
   try {
     const ScenarioWorld world = load_scenario_world(options.scenario);
-    // The planner's map: the true terrain at 0.2 m with its traversability (the same
-    // thresholds perception uses: the rover's tilt and step limits).
-    const double map_resolution_m = 0.2;
-    terrain::TerrainGrid map =
-        terrain::TerrainGrid::covering(world.terrain.grid.origin_m(), world.terrain.grid.size_m(), map_resolution_m);
-    for (size_t row = 0; row < map.rows(); ++row) {
-      for (size_t col = 0; col < map.cols(); ++col) {
-        const Eigen::Vector2d p = map.node_position(col, row);
-        map.height_at_node(col, row) = float(world.terrain.grid.height(p.x(), p.y()));
-      }
-    }
-    perception::TraversabilityConfig traversability;
-    traversability.tilt_max_deg = world.power.rover.limits.tilt_max_deg;
-    traversability.step_max_m = world.power.rover.limits.step_max_m;
-    perception::update_traversability(map, traversability, {0, 0}, {int(map.cols()) - 1, int(map.rows()) - 1});
-    const terrain::SurfaceMapper terrain(world.terrain.grid, {world.power.rover.footprint_length_m,
-                                                              world.power.rover.footprint_width_m, 5, 7});
+    const terrain::TerrainGrid map = planner_map(world.terrain.grid, world.power.rover);
+    const terrain::SurfaceMapper terrain(world.terrain.grid, rover_footprint(world.power.rover));
     std::vector<planner::PlannerMode> modes;
     if (options.planner == "all") {
       modes = {planner::PlannerMode::Energy, planner::PlannerMode::Baseline, planner::PlannerMode::SpeedCap};
@@ -50,25 +35,23 @@ int plan_command(const PlanOptions& options) {
     if (options.json) std::printf("[");
     for (size_t i = 0; i < modes.size(); ++i) {
       const planner::Plan plan = planner::plan_trajectory(map, terrain, world.power, request, modes[i]);
-      const auto dense = planner::evaluate_trajectory(plan.trajectory, terrain, world.power, 100.0);
-      const double wait_s = plan.wait_s;
       if (options.json) {
         std::printf("%s{\"planner\": \"%s\", \"p_pmax_w\": %.3f, \"power_limit_w\": %.3f, \"plan_time_ms\": %.2f, "
                     "\"duration_s\": %.3f, \"length_m\": %.3f, \"energy_wh\": %.4f, \"wait_s\": %.1f, \"min_soc\": %.4f, "
                     "\"t_lb_s\": %.3f, \"duration_over_t_lb\": %.4f}",
                     i ? ", " : "", planner::to_string(plan.mode), plan.planned_peak_w, plan.power_limit_w,
-                    plan.planning_time_ms, plan.duration_s, plan.length_m, plan.energy_wh, wait_s,
+                    plan.planning_time_ms, plan.duration_s, plan.length_m, plan.energy_wh, plan.wait_s,
                     plan.min_soc, plan.lower_bound_s, plan.duration_s / plan.lower_bound_s);
       } else {
         std::printf("%-9s %9.2f %9.2f %10.1f %10.2f %9.2f %10.4f %8.1f %8.4f %8.2f %9.3f\n", planner::to_string(plan.mode),
                     plan.planned_peak_w, plan.power_limit_w, plan.planning_time_ms, plan.duration_s, plan.length_m,
-                    plan.energy_wh, wait_s, plan.min_soc, plan.lower_bound_s,
+                    plan.energy_wh, plan.wait_s, plan.min_soc, plan.lower_bound_s,
                     plan.duration_s / plan.lower_bound_s);
       }
       if (!options.export_csv.empty() && i == 0) {
         std::ofstream csv(options.export_csv);
         if (!csv) throw std::runtime_error("cannot write " + options.export_csv);
-        planner::write_csv(csv, dense.samples);
+        planner::write_csv(csv, planner::evaluate_trajectory(plan.trajectory, terrain, world.power, 100.0).samples);
       }
     }
     if (options.json) std::printf("]\n");
