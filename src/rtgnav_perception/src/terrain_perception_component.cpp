@@ -115,7 +115,6 @@ class TerrainPerceptionComponent : public Node {
     sensor.rotate(rover->orientation);
     const auto result = perception_->add_scan(view, sensor);
     if (!result.accepted) warn_once(result.warning);
-    ++clouds_;
   }
 
   void warn_once(const std::string& warning) {
@@ -174,7 +173,7 @@ class TerrainPerceptionComponent : public Node {
   perception::PoseHistory history_;
   double mount_height_m_ = 1.0;
   std::string save_path_, last_warning_;
-  uint64_t published_version_ = 0, clouds_ = 0;
+  uint64_t published_version_ = 0;
   std::shared_ptr<Publisher<rtgnav_msgs::msg::TerrainMap>> map_publisher_;
   std::shared_ptr<Publisher<nav_msgs::msg::OccupancyGrid>> grid_publisher_;
   std::shared_ptr<Subscription<nav_msgs::msg::Odometry>> odom_subscription_;

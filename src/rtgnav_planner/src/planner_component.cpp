@@ -158,6 +158,18 @@ class PlannerComponent : public Node {
     return false;
   }
 
+  // A piece at rest at `pose` (x, y, yaw): constant polynomials, flagged as a wait.
+  static void append_wait_piece(rtgnav_msgs::msg::SplineTrajectory& message, const Eigen::Vector3d& pose,
+                                double duration_s) {
+    message.piece_durations_s().push_back(duration_s);
+    message.piece_is_wait().push_back(true);
+    for (int k = 0; k < 6; ++k) {
+      message.coefficients_x().push_back(k == 0 ? pose.x() : 0.0);
+      message.coefficients_y().push_back(k == 0 ? pose.y() : 0.0);
+      message.coefficients_yaw().push_back(k == 0 ? pose.z() : 0.0);
+    }
+  }
+
   // A waiting trajectory at the current pose while power_budget holds the rover.
   void hold() {
     if (!odom_) return;
@@ -167,14 +179,8 @@ class PlannerComponent : public Node {
     message->header().frame_id("map");
     message->start_time(now().to_msg());
     message->trajectory_id(++trajectory_id_);
-    const double coefficients[3] = {pose.position().x(), pose.position().y(), yaw_of(pose.orientation())};
-    message->piece_durations_s().push_back(3600.0);  // until released
-    message->piece_is_wait().push_back(true);
-    for (int k = 0; k < 6; ++k) {
-      message->coefficients_x().push_back(k == 0 ? coefficients[0] : 0.0);
-      message->coefficients_y().push_back(k == 0 ? coefficients[1] : 0.0);
-      message->coefficients_yaw().push_back(k == 0 ? coefficients[2] : 0.0);
-    }
+    append_wait_piece(*message, {pose.position().x(), pose.position().y(), yaw_of(pose.orientation())},
+                      3600.0);  // until released
     message->power_sample_period_s(power_sample_period_s_);
     message->planned_power_w().push_back(power_.rover.base_load.total_w());
     message->power_limit_w(power_.nominal_limit_w());
@@ -237,14 +243,7 @@ class PlannerComponent : public Node {
                                                                         : rtgnav_msgs::msg::SplineTrajectory_Constants::MODE_SPEEDCAP);
     if (plan.wait_s > 0) {
       // A waiting piece first: at rest where the rover is, recharging.
-      const Eigen::Vector3d start = plan.trajectory.position(0);
-      message->piece_durations_s().push_back(plan.wait_s);
-      message->piece_is_wait().push_back(true);
-      for (int k = 0; k < 6; ++k) {
-        message->coefficients_x().push_back(k == 0 ? start.x() : 0.0);
-        message->coefficients_y().push_back(k == 0 ? start.y() : 0.0);
-        message->coefficients_yaw().push_back(k == 0 ? start.z() : 0.0);
-      }
+      append_wait_piece(*message, plan.trajectory.position(0), plan.wait_s);
     }
     for (size_t i = 0; i < plan.trajectory.pieces(); ++i) {
       message->piece_durations_s().push_back(plan.trajectory.durations()[i]);
