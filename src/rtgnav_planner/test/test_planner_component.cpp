@@ -37,6 +37,13 @@ rtgnav_msgs::msg::TerrainMap flat_map() {
   return map;
 }
 
+// flat_map without its wall: open ground everywhere.
+rtgnav_msgs::msg::TerrainMap open_map() {
+  auto map = flat_map();
+  for (auto& t : map.layers()[1].data()) t = 1.0f;
+  return map;
+}
+
 // d^order x / dt^order of a published trajectory at t seconds after its start_time.
 double x_derivative(const rtgnav_msgs::msg::SplineTrajectory& trajectory, double t, int order) {
   size_t piece = 0;
@@ -119,8 +126,7 @@ TEST(PlannerComponent, AMalformedMapIsAFailureAndTheLastGoodMapStays) {
   ComponentFixture fixture("rtgnav_planner::PlannerComponent");
   auto& trajectory = fixture.record<rtgnav_msgs::msg::SplineTrajectory>("/trajectory", rtgnav::TransientLocalQoS(1));
   auto& status = fixture.record<rtgnav_msgs::msg::PlannerStatus>("/planner/status", rtgnav::TransientLocalQoS(1));
-  auto open = flat_map();
-  for (auto& t : open.layers()[1].data()) t = 1.0f;  // no wall
+  const auto open = open_map();
   fixture.publish("/terrain/map", open, rtgnav::TransientLocalQoS(1));
   fixture.publish("/odom", at(4, 4), rtgnav::SensorDataQoS());
   fixture.publish("/goal_pose", goal(16, 4), rtgnav::TransientLocalQoS(1));
@@ -142,8 +148,7 @@ TEST(PlannerComponent, ReplansForANewObstacleAndHoldsWhenPowerBudgetAsks) {
   ComponentFixture fixture("rtgnav_planner::PlannerComponent");
   auto& trajectory = fixture.record<rtgnav_msgs::msg::SplineTrajectory>("/trajectory", rtgnav::TransientLocalQoS(1));
   auto& status = fixture.record<rtgnav_msgs::msg::PlannerStatus>("/planner/status", rtgnav::TransientLocalQoS(1));
-  auto open = flat_map();
-  for (auto& t : open.layers()[1].data()) t = 1.0f;  // no wall
+  const auto open = open_map();
   fixture.publish("/terrain/map", open, rtgnav::TransientLocalQoS(1));
   fixture.publish("/odom", at(4, 4), rtgnav::SensorDataQoS());
   fixture.publish("/goal_pose", goal(16, 4), rtgnav::TransientLocalQoS(1));
