@@ -153,7 +153,13 @@ def type_support_header_name(name):
 
 
 def run_fastddsgen(fastddsgen, idl_files, include_dirs, work_dir):
-    command = [fastddsgen, '-typeros2', '-cs', '-replace', '-d', str(work_dir)]
+    # fastddsgen preprocesses every IDL into its temporary directory under the IDL's own
+    # name (default /tmp): two packages generating at once that both include, say,
+    # builtin_interfaces/msg/Time.idl would read each other's half-written copy. A private
+    # temporary directory per run keeps parallel builds apart.
+    temp_dir = pathlib.Path(work_dir) / 'fastddsgen_tmp'
+    temp_dir.mkdir()
+    command = [fastddsgen, '-typeros2', '-cs', '-replace', '-d', str(work_dir), '-t', str(temp_dir)]
     for include_dir in include_dirs:
         command += ['-I', str(include_dir)]
     command += [str(f) for f in idl_files]
