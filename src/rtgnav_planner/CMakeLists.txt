@@ -8,14 +8,17 @@ add_compile_options(-Wall -Wextra)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(rtgnav_terrain REQUIRED)
 find_package(rtgnav_power REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # Debian coinor-libipopt-dev (3.11)
 
 add_library(rtgnav_planner SHARED src/path_search.cpp src/quintic_spline.cpp src/trajectory_evaluation.cpp
-  src/trajectory_optimizer.cpp src/planner.cpp src/distance_field.cpp)
+  src/trajectory_optimizer.cpp src/planner.cpp src/distance_field.cpp src/energy_budget.cpp
+  src/ipopt_minimizer.cpp)
 add_library(rtgnav_planner::rtgnav_planner ALIAS rtgnav_planner)
 target_include_directories(rtgnav_planner PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(rtgnav_planner PUBLIC Eigen3::Eigen rtgnav_terrain::rtgnav_terrain rtgnav_power::rtgnav_power
-  PRIVATE lbfgs)  # Debian liblbfgs-dev
+  PRIVATE lbfgs PkgConfig::IPOPT)  # Debian liblbfgs-dev, coinor-libipopt-dev
 
 find_package(rtgnav_core REQUIRED)
 find_package(rtgnav_msgs REQUIRED)

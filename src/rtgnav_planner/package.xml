@@ -13,6 +13,7 @@
   <depend>rtgnav_power</depend>
   <depend>libeigen3-dev</depend>
   <depend>liblbfgs-dev</depend>
+  <depend>coinor-libipopt-dev</depend>
   <!-- the planner component -->
   <depend>rtgnav_core</depend>
   <depend>rtgnav_msgs</depend>

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "rtgnav_planner/distance_field.hpp"
+#include "rtgnav_planner/energy_budget.hpp"
 
 namespace rtgnav::planner {
 
@@ -23,46 +24,6 @@ const char* to_string(PlannerMode mode) {
   return "?";
 }
 
-namespace {
-
-// The battery along the plan: if it falls below the reserve, wait at the start first.
-// `drive` is plan.trajectory's dense evaluation on the real battery.
-void add_waiting_if_needed(Plan& plan, const TrajectoryEvaluation& drive, const terrain::SurfaceMapper& terrain,
-                           const power::PowerConfig& power, const PlanRequest& request) {
-  const auto& battery = power.battery;
-  plan.min_soc = drive.profile.min_battery_soc;
-  if (plan.min_soc >= battery.reserve) return;
-  const auto start_pose = terrain.pose(request.start_pose.x(), request.start_pose.y(), request.start_pose.z());
-  const double surplus_w = power.sources.available_w(0.0, start_pose.normal) - power.rover.base_load.total_w();
-  if (surplus_w <= 0) {
-    throw PlanningError("the route needs " + std::to_string((battery.reserve - plan.min_soc) * battery.capacity_wh) +
-                        " Wh more than the battery holds above its reserve, and standing still the sources (" +
-                        std::to_string(surplus_w + power.rover.base_load.total_w()) +
-                        " W) do not even cover the base load: waiting cannot recharge it");
-  }
-  // How low the stored energy would go if the battery could go below empty: the same
-  // drive on a bottomless battery offset far above zero.
-  const double start_wh = battery.soc0 * battery.capacity_wh, offset_wh = 1e5, bottomless_wh = 1e6;
-  power::PowerConfig bottomless = power;
-  bottomless.battery.capacity_wh = bottomless_wh;
-  bottomless.battery.soc0 = (start_wh + offset_wh) / bottomless_wh;
-  bottomless.battery.reserve = 0.0;
-  const double lowest_wh =
-      evaluate_trajectory(plan.trajectory, terrain, bottomless, 100.0).profile.min_battery_soc * bottomless_wh - offset_wh;
-  // Charge at the start what keeps the lowest point at the reserve, 1 % of capacity to spare.
-  const double deficit_wh = (battery.reserve + 0.01) * battery.capacity_wh - lowest_wh;
-  plan.wait_s = deficit_wh * 3600.0 / (battery.charge_efficiency * surplus_w);
-  power::PowerConfig after_wait = power;
-  after_wait.battery.soc0 = battery.soc0 + battery.charge_efficiency * surplus_w * plan.wait_s / 3600.0 / battery.capacity_wh;
-  if (after_wait.battery.soc0 > 1.0) {
-    throw PlanningError("the route needs more energy than the battery holds: it would have to start at " +
-                        std::to_string(100 * after_wait.battery.soc0) + " % charge");
-  }
-  plan.min_soc = evaluate_trajectory(plan.trajectory, terrain, after_wait, 100.0).profile.min_battery_soc;
-}
-
-}  // namespace
-
 Plan plan_trajectory(const terrain::TerrainGrid& map, const terrain::SurfaceMapper& terrain,
                      const power::PowerConfig& power, const PlanRequest& request, PlannerMode mode,
                      const PlannerConfig& config) {
@@ -80,7 +41,6 @@ Plan plan_trajectory(const terrain::TerrainGrid& map, const terrain::SurfaceMapp
   search.inflation_m = 0.5 * power.rover.footprint_width_m;
   plan.path = search_path(map, power.rover, request.start_pose.head<2>(), request.goal_pose.head<2>(), search, &clearance);
   const auto points = resample_path(plan.path.points, config.waypoint_spacing_m);
-  plan.lower_bound_s = power_limited_minimum_time(points, terrain, power);
 
   power::PowerConfig model = power;
   OptimizerConfig optimizer = config.optimizer;
@@ -125,15 +85,32 @@ Plan plan_trajectory(const terrain::TerrainGrid& map, const terrain::SurfaceMapp
     result = optimize_within_power_limit(problem, terrain, model, optimizer);
     dense = evaluate_trajectory(result.optimized.trajectory, terrain, power, 100.0);
   }
-  plan.trajectory = result.optimized.trajectory;
   plan.exactness_rounds = result.rounds;
-  add_waiting_if_needed(plan, dense, terrain, power, request);
-  plan.planned_peak_w = dense.profile.peak_consumed_w;
-  plan.energy_wh = dense.profile.energy_consumed_wh;
-  plan.duration_s = plan.trajectory.duration();
-  for (size_t i = 1; i < dense.samples.size(); ++i) {
-    plan.length_m += std::hypot(dense.samples[i].x_m - dense.samples[i - 1].x_m, dense.samples[i].y_m - dense.samples[i - 1].y_m);
+  const auto solve = [&](const TrajectoryProblem& part) {
+    return optimize_within_power_limit(part, terrain, model, optimizer).optimized;
+  };
+  BudgetedTrajectory budgeted = budget_energy(problem, result.optimized, std::move(dense), solve, terrain, power);
+  plan.trajectory = std::move(budgeted.trajectory);
+  plan.piece_is_wait = std::move(budgeted.piece_is_wait);
+  plan.wait_s = budgeted.wait_s;
+  const auto& profile = budgeted.dense.profile;
+  plan.min_soc = profile.min_battery_soc;
+  plan.planned_peak_w = profile.peak_consumed_w;
+  plan.energy_wh = profile.energy_consumed_wh;
+  plan.duration_s = plan.trajectory.duration() - plan.wait_s;
+  // Length and T_lb along the path the trajectory drives (points 5 cm apart): the front
+  // end's path is longer (grid corners), its T_lb no bound on the smoothed one.
+  const auto& samples = budgeted.dense.samples;
+  std::vector<Eigen::Vector2d> driven;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const Eigen::Vector2d p(samples[i].x_m, samples[i].y_m);
+    if (i > 0) plan.length_m += std::hypot(p.x() - samples[i - 1].x_m, p.y() - samples[i - 1].y_m);
+    if (driven.empty() || (p - driven.back()).norm() >= 0.05) driven.push_back(p);
   }
+  if ((driven.back() - Eigen::Vector2d(samples.back().x_m, samples.back().y_m)).norm() > 0) {
+    driven.emplace_back(samples.back().x_m, samples.back().y_m);
+  }
+  plan.lower_bound_s = power_limited_minimum_time(driven, terrain, power);
   plan.planning_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   return plan;
 }

@@ -132,10 +132,8 @@ class PlannerComponent : public Node {
   // tens to hundreds of milliseconds).
   bool may_replan() const { return (now() - active_start_).seconds() >= replan_min_interval_s_; }
 
-  // Time into the active trajectory's motion now (0 while it waits at the start).
-  double planned_time_s() const {
-    return std::clamp((now() - active_start_).seconds() - active_wait_s_, 0.0, active_->duration());
-  }
+  // Time into the active trajectory (its waits included) now.
+  double planned_time_s() const { return std::clamp((now() - active_start_).seconds(), 0.0, active_->duration()); }
 
   double tracking_error_m() const {
     if (!active_ || !odom_) return 0.0;
@@ -158,15 +156,18 @@ class PlannerComponent : public Node {
     return false;
   }
 
-  // A piece at rest at `pose` (x, y, yaw): constant polynomials, flagged as a wait.
-  static void append_wait_piece(rtgnav_msgs::msg::SplineTrajectory& message, const Eigen::Vector3d& pose,
-                                double duration_s) {
-    message.piece_durations_s().push_back(duration_s);
-    message.piece_is_wait().push_back(true);
-    for (int k = 0; k < 6; ++k) {
-      message.coefficients_x().push_back(k == 0 ? pose.x() : 0.0);
-      message.coefficients_y().push_back(k == 0 ? pose.y() : 0.0);
-      message.coefficients_yaw().push_back(k == 0 ? pose.z() : 0.0);
+  // The pieces of `trajectory` (lowest order first, six coefficients per piece).
+  static void append_pieces(rtgnav_msgs::msg::SplineTrajectory& message, const planner::QuinticSpline<3>& trajectory,
+                            const std::vector<bool>& piece_is_wait) {
+    for (size_t i = 0; i < trajectory.pieces(); ++i) {
+      message.piece_durations_s().push_back(trajectory.durations()[i]);
+      message.piece_is_wait().push_back(piece_is_wait[i]);
+      const auto& c = trajectory.coefficients(i);
+      for (int k = 0; k < 6; ++k) {
+        message.coefficients_x().push_back(c(k, 0));
+        message.coefficients_y().push_back(c(k, 1));
+        message.coefficients_yaw().push_back(c(k, 2));
+      }
     }
   }
 
@@ -179,8 +180,8 @@ class PlannerComponent : public Node {
     message->header().frame_id("map");
     message->start_time(now().to_msg());
     message->trajectory_id(++trajectory_id_);
-    append_wait_piece(*message, {pose.position().x(), pose.position().y(), yaw_of(pose.orientation())},
-                      3600.0);  // until released
+    const Eigen::Vector3d here{pose.position().x(), pose.position().y(), yaw_of(pose.orientation())};
+    append_pieces(*message, planner::QuinticSpline<3>::at_rest(here, 3600.0), {true});  // until released
     message->power_sample_period_s(power_sample_period_s_);
     message->planned_power_w().push_back(power_.rover.base_load.total_w());
     message->power_limit_w(power_.nominal_limit_w());
@@ -221,7 +222,6 @@ class PlannerComponent : public Node {
       publish_plan(plan, mapper);
       active_ = plan.trajectory;
       active_start_ = now();
-      active_wait_s_ = plan.wait_s;
       publish_status(Status::STATE_PLANNED, "", &plan);
       RTGNAV_INFO(get_logger(), "planned %.1f m in %.0f ms: %.1f s, peak %.1f W of %.1f W", plan.length_m,
                   plan.planning_time_ms, plan.duration_s, plan.planned_peak_w, plan.power_limit_w);
@@ -241,25 +241,9 @@ class PlannerComponent : public Node {
     message->planner_mode(plan.mode == planner::PlannerMode::Energy     ? rtgnav_msgs::msg::SplineTrajectory_Constants::MODE_ENERGY
                           : plan.mode == planner::PlannerMode::Baseline ? rtgnav_msgs::msg::SplineTrajectory_Constants::MODE_BASELINE
                                                                         : rtgnav_msgs::msg::SplineTrajectory_Constants::MODE_SPEEDCAP);
-    if (plan.wait_s > 0) {
-      // A waiting piece first: at rest where the rover is, recharging.
-      append_wait_piece(*message, plan.trajectory.position(0), plan.wait_s);
-    }
-    for (size_t i = 0; i < plan.trajectory.pieces(); ++i) {
-      message->piece_durations_s().push_back(plan.trajectory.durations()[i]);
-      message->piece_is_wait().push_back(false);
-      const auto& c = plan.trajectory.coefficients(i);
-      for (int k = 0; k < 6; ++k) {  // lowest order first, six per piece
-        message->coefficients_x().push_back(c(k, 0));
-        message->coefficients_y().push_back(c(k, 1));
-        message->coefficients_yaw().push_back(c(k, 2));
-      }
-    }
+    append_pieces(*message, plan.trajectory, plan.piece_is_wait);
     const auto dense = planner::evaluate_trajectory(plan.trajectory, mapper, power_, 1.0 / power_sample_period_s_);
     message->power_sample_period_s(power_sample_period_s_);
-    for (double t = 0; t < plan.wait_s; t += power_sample_period_s_) {
-      message->planned_power_w().push_back(power_.rover.base_load.total_w());  // standing still
-    }
     for (const auto& sample : dense.samples) message->planned_power_w().push_back(sample.p_cons_w);
     message->power_limit_w(plan.power_limit_w);
     message->planned_peak_power_w(plan.planned_peak_w);
@@ -268,10 +252,10 @@ class PlannerComponent : public Node {
 
     auto path = std::make_unique<nav_msgs::msg::Path>();
     path->header(message->header());
-    for (double t = 0; t <= plan.duration_s + 1e-9; t += 0.5) {
+    for (double t = 0; t <= plan.trajectory.duration() + 1e-9; t += 0.5) {
       const Eigen::Vector3d p = plan.trajectory.position(t);
       geometry_msgs::msg::PoseStamped pose;
-      pose.header().stamp((stamp + Duration::from_seconds(plan.wait_s + t)).to_msg());
+      pose.header().stamp((stamp + Duration::from_seconds(t)).to_msg());
       pose.header().frame_id("map");
       pose.pose().position().x(p.x());
       pose.pose().position().y(p.y());
@@ -291,7 +275,6 @@ class PlannerComponent : public Node {
   double replan_tracking_error_m_ = 1.0, replan_min_interval_s_ = 1.0;
   std::optional<planner::QuinticSpline<3>> active_;  // the trajectory being followed
   Time active_start_;
-  double active_wait_s_ = 0;
   bool has_goal_ = false, holding_ = false;
   std::shared_ptr<const terrain::TerrainGrid> map_;
   std::shared_ptr<const nav_msgs::msg::Odometry> odom_;

@@ -138,6 +138,30 @@ QuinticSpline<Dim> QuinticSpline<Dim>::minimum_jerk(const BoundaryState<Dim>& st
 }
 
 template <int Dim>
+QuinticSpline<Dim> QuinticSpline<Dim>::at_rest(const Vector& position, double duration_s) {
+  if (!(duration_s > 0) || !std::isfinite(duration_s)) {
+    throw std::invalid_argument("quintic spline: a rest of " + std::to_string(duration_s) + " s must be > 0");
+  }
+  QuinticSpline spline;
+  spline.durations_.push_back(duration_s);
+  Coefficients constant = Coefficients::Zero();
+  constant.row(0) = position.transpose();
+  spline.coefficients_.push_back(constant);
+  return spline;
+}
+
+template <int Dim>
+void QuinticSpline<Dim>::append(const QuinticSpline& next) {
+  if (!durations_.empty() && (next.position(0) - position(duration())).norm() > 1e-6) {
+    throw std::invalid_argument("quintic spline: the appended curve starts " +
+                                std::to_string((next.position(0) - position(duration())).norm()) +
+                                " away from where this one ends");
+  }
+  durations_.insert(durations_.end(), next.durations_.begin(), next.durations_.end());
+  coefficients_.insert(coefficients_.end(), next.coefficients_.begin(), next.coefficients_.end());
+}
+
+template <int Dim>
 double QuinticSpline<Dim>::duration() const {
   double total = 0;
   for (double t : durations_) total += t;

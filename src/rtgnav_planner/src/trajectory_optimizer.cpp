@@ -216,24 +216,42 @@ int count_iterations(void* instance, const lbfgsfloatval_t*, const lbfgsfloatval
 
 }  // namespace
 
-OptimizedTrajectory optimize_trajectory(const TrajectoryProblem& problem, const terrain::SurfaceMapper& terrain,
-                                        const power::PowerConfig& power, const OptimizerConfig& config) {
-  const TrajectoryObjective objective(problem, terrain, power, config);
-  Eigen::VectorXd x = objective.pack(problem.waypoints, problem.durations);
+OptimizerConfig::Solver parse_solver(const std::string& text) {
+  if (text == "lbfgs") return OptimizerConfig::Solver::Lbfgs;
+  if (text == "ipopt") return OptimizerConfig::Solver::Ipopt;
+  throw std::invalid_argument("unknown solver '" + text + "' (lbfgs, ipopt)");
+}
+
+SolverResult minimize_with_lbfgs(const TrajectoryObjective& objective, Eigen::VectorXd x, int max_iterations) {
   lbfgs_parameter_t parameters;
   lbfgs_parameter_init(&parameters);
-  parameters.max_iterations = config.max_iterations;
+  parameters.max_iterations = max_iterations;
   parameters.epsilon = 1e-6;
   parameters.past = 3;
   parameters.delta = 1e-6;
   parameters.linesearch = LBFGS_LINESEARCH_BACKTRACKING_STRONG_WOLFE;
   LbfgsContext context{&objective};
   lbfgsfloatval_t cost = 0;
-  OptimizedTrajectory result;
+  SolverResult result;
   result.status = lbfgs(int(x.size()), x.data(), &cost, evaluate_for_lbfgs, count_iterations, &context, &parameters);
   result.cost = cost;
   result.iterations = context.iterations;
-  objective.unpack(x, &result.waypoints, &result.durations);
+  result.x = std::move(x);
+  return result;
+}
+
+OptimizedTrajectory optimize_trajectory(const TrajectoryProblem& problem, const terrain::SurfaceMapper& terrain,
+                                        const power::PowerConfig& power, const OptimizerConfig& config) {
+  const TrajectoryObjective objective(problem, terrain, power, config);
+  Eigen::VectorXd x0 = objective.pack(problem.waypoints, problem.durations);
+  const SolverResult solved = config.solver == OptimizerConfig::Solver::Ipopt
+                                  ? minimize_with_ipopt(objective, std::move(x0), config.max_iterations)
+                                  : minimize_with_lbfgs(objective, std::move(x0), config.max_iterations);
+  OptimizedTrajectory result;
+  result.status = solved.status;
+  result.cost = solved.cost;
+  result.iterations = solved.iterations;
+  objective.unpack(solved.x, &result.waypoints, &result.durations);
   result.trajectory = QuinticSpline<3>::minimum_jerk(problem.start, problem.end, result.waypoints, result.durations);
   return result;
 }

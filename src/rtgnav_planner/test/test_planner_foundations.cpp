@@ -122,6 +122,27 @@ TEST(QuinticSpline, BadDurationsAreErrors) {
   EXPECT_THROW(QuinticSpline<1>::minimum_jerk(start, end, {}, {1.0, 2.0}), std::invalid_argument);
 }
 
+TEST(QuinticSpline, RestsAndAppendsAtTheEnd) {
+  BoundaryState<2> start, end;
+  end.position = {3.0, 1.0};
+  auto spline = QuinticSpline<2>::minimum_jerk(start, end, {}, {2.0});
+  spline.append(QuinticSpline<2>::at_rest(end.position, 5.0));
+  BoundaryState<2> back;
+  back.position = end.position;
+  spline.append(QuinticSpline<2>::minimum_jerk(back, start, {}, {2.0}));
+  ASSERT_EQ(spline.pieces(), 3u);
+  EXPECT_DOUBLE_EQ(spline.duration(), 9.0);
+  for (double t : {2.0, 3.0, 6.99}) {
+    EXPECT_LT((spline.position(t) - end.position).norm(), 1e-9) << t;
+    EXPECT_LT(spline.velocity(t).norm(), 1e-9) << t;
+  }
+  EXPECT_LT(spline.position(9.0).norm(), 1e-9) << "back at the start";
+  EXPECT_NEAR(spline.jerk_cost(), 2 * QuinticSpline<2>::minimum_jerk(start, end, {}, {2.0}).jerk_cost(), 1e-9)
+      << "a rest has no jerk";
+  EXPECT_THROW(spline.append(QuinticSpline<2>::at_rest({1.0, 1.0}, 1.0)), std::invalid_argument) << "a jump";
+  EXPECT_THROW(QuinticSpline<2>::at_rest({0.0, 0.0}, 0.0), std::invalid_argument);
+}
+
 terrain::TerrainGrid field(const std::function<double(double, double)>& height,
                            const std::function<float(double, double)>& traversable) {
   terrain::TerrainGrid map = terrain::TerrainGrid::covering({0, 0}, {30, 30}, 0.2);

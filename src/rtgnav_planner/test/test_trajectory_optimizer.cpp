@@ -118,4 +118,29 @@ TEST(TrajectoryOptimizer, TenDegreeClimbStaysWithinTheCapOnlyWithThePowerTerm) {
   EXPECT_LT(unconstrained.optimized.trajectory.duration(), energy.optimized.trajectory.duration());
 }
 
+// The same objective through the other minimiser behind OptimizerConfig::solver: Ipopt
+// with its limited-memory Hessian also brings the climb within the cap.
+TEST(TrajectoryOptimizer, IpoptMinimisesTheSameObjective) {
+  const double slope = std::tan(10 * M_PI / 180);
+  const auto grid = ground([&](double x, double) { return slope * x; });
+  const terrain::SurfaceMapper terrain(grid);
+  const power::PowerConfig power;
+  const TrajectoryProblem problem = straight(5, 30, 6, 0.6);
+  OptimizerConfig config;
+  config.solver = OptimizerConfig::Solver::Ipopt;
+  const planner::TrajectoryObjective objective(problem, terrain, power, config);
+  const double initial_cost = objective.evaluate(objective.pack(problem.waypoints, problem.durations), nullptr);
+  const auto once = planner::optimize_trajectory(problem, terrain, power, config);
+  std::printf("ipopt: cost %.1f from %.1f in %d iterations, status %d\n", once.cost, initial_cost, once.iterations,
+              once.status);
+  EXPECT_LT(once.cost, 0.5 * initial_cost);
+  EXPECT_GT(once.iterations, 0);
+  const auto ipopt = planner::optimize_within_power_limit(problem, terrain, power, config);
+  std::printf("ipopt: peak %.2f W after %d rounds, duration %.2f s\n", ipopt.dense_peak_w, ipopt.rounds,
+              ipopt.optimized.trajectory.duration());
+  EXPECT_TRUE(ipopt.within_cap);
+  EXPECT_GE(ipopt.dense_peak_w, 0.97 * 200.0);
+  EXPECT_THROW(planner::parse_solver("newton"), std::invalid_argument);
+}
+
 }  // namespace

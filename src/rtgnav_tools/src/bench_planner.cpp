@@ -14,7 +14,9 @@ namespace rtgnav_tools {
 
 using namespace rtgnav;
 
-int bench_planner(bool json, int trials) {
+int bench_planner(bool json, int trials, const std::string& solver) {
+  planner::PlannerConfig config;
+  config.optimizer.solver = planner::parse_solver(solver);
   const std::vector<double> lengths_m = {12.0, 25.0, 50.0, 100.0};
   const power::PowerConfig power;
   std::map<double, std::vector<double>> times_ms, ratios;
@@ -35,7 +37,7 @@ int bench_planner(bool json, int trials) {
       request.start_pose = start;
       request.goal_pose = goal;
       try {
-        const auto plan = planner::plan_trajectory(map, terrain, power, request, planner::PlannerMode::Energy);
+        const auto plan = planner::plan_trajectory(map, terrain, power, request, planner::PlannerMode::Energy, config);
         times_ms[length].push_back(plan.planning_time_ms);
         ratios[length].push_back(plan.duration_s / plan.lower_bound_s);
       } catch (const std::exception& error) {

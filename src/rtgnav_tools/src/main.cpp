@@ -1,7 +1,7 @@
 // rtgnav: the project's command, one executable with subcommands (CLI11).
-//   rtgnav plan SCENARIO.yaml [--planner energy|baseline|speedcap|all] [--json] [--export FILE.csv]
+//   rtgnav plan SCENARIO.yaml [--planner energy|baseline|speedcap|all] [--solver lbfgs|ipopt] [--json] [--export FILE.csv]
 //   rtgnav bench perception [--json] [--scans N]
-//   rtgnav bench planner [--json] [--trials N]
+//   rtgnav bench planner [--json] [--trials N] [--solver lbfgs|ipopt]
 #include <CLI/CLI.hpp>
 
 #include "bench_perception.hpp"
@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("scenario", plan.scenario, "scenario file (config/scenarios/*.yaml)")->required()->check(CLI::ExistingFile);
   plan_cmd->add_option("--planner", plan.planner, "energy | baseline | speedcap | all")
       ->check(CLI::IsMember({"energy", "baseline", "speedcap", "all"}));
+  plan_cmd->add_option("--solver", plan.solver, "the back end's minimiser: lbfgs | ipopt")
+      ->check(CLI::IsMember({"lbfgs", "ipopt"}));
   plan_cmd->add_flag("--json", plan.json, "one JSON array of results");
   plan_cmd->add_option("--export", plan.export_csv, "write the (first) plan's 100 Hz samples as CSV");
 
@@ -32,9 +34,11 @@ int main(int argc, char** argv) {
   auto* planner = bench->add_subcommand("planner", "planning time against route length");
   planner->add_flag("--json", json, "one JSON object");
   planner->add_option("--trials", trials, "terrains per route length")->check(CLI::PositiveNumber);
+  std::string solver = "lbfgs";
+  planner->add_option("--solver", solver, "the back end's minimiser: lbfgs | ipopt")->check(CLI::IsMember({"lbfgs", "ipopt"}));
 
   CLI11_PARSE(app, argc, argv);
-  if (*planner) return rtgnav_tools::bench_planner(json, trials);
+  if (*planner) return rtgnav_tools::bench_planner(json, trials, solver);
   if (*plan_cmd) return rtgnav_tools::plan_command(plan);
   if (*perception) {
     std::vector<std::string> args;

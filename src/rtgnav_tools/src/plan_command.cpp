@@ -24,6 +24,8 @@ int plan_command(const PlanOptions& options) {
     } else {
       modes = {planner::parse_planner_mode(options.planner)};
     }
+    planner::PlannerConfig config;
+    config.optimizer.solver = planner::parse_solver(options.solver);
     planner::PlanRequest request;
     request.start_pose = world.start;
     request.goal_pose = world.goal;
@@ -34,7 +36,7 @@ int plan_command(const PlanOptions& options) {
     }
     if (options.json) std::printf("[");
     for (size_t i = 0; i < modes.size(); ++i) {
-      const planner::Plan plan = planner::plan_trajectory(map, terrain, world.power, request, modes[i]);
+      const planner::Plan plan = planner::plan_trajectory(map, terrain, world.power, request, modes[i], config);
       if (options.json) {
         std::printf("%s{\"planner\": \"%s\", \"p_pmax_w\": %.3f, \"power_limit_w\": %.3f, \"plan_time_ms\": %.2f, "
                     "\"duration_s\": %.3f, \"length_m\": %.3f, \"energy_wh\": %.4f, \"wait_s\": %.1f, \"min_soc\": %.4f, "

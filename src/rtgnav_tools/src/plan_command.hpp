@@ -7,6 +7,7 @@ namespace rtgnav_tools {
 struct PlanOptions {
   std::string scenario;
   std::string planner = "energy";  // energy | baseline | speedcap | all
+  std::string solver = "lbfgs";    // lbfgs | ipopt
   bool json = false;
   std::string export_csv;
 };

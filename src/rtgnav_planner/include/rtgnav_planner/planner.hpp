@@ -7,13 +7,15 @@
 //             cap at steady speed, then further (by 5 %) until the plan's dense peak does:
 //             the naive safe planner
 // and the metrics of the result (P_pmax, duration, length, energy, T_lb).
-// Energy budget: where the battery would fall below its reserve, the plan first waits at
-// the start (at rest, charging with P_avail - P_base) long enough to drive the route above
-// the reserve; if the sources cannot even cover the base load, or the battery cannot hold
-// the energy the route needs, that is a PlanningError saying so.
+// Energy budget (energy_budget.hpp): where the battery would fall below its reserve, the
+// plan stops at the foot of the descent into it and waits there (at rest, charging with
+// P_avail - P_base) long enough to stay above the reserve; if the sources cannot even
+// cover the base load, or the battery cannot hold the energy the route needs, that is a
+// PlanningError saying so.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "rtgnav_planner/path_search.hpp"
 #include "rtgnav_planner/trajectory_evaluation.hpp"
@@ -40,14 +42,16 @@ struct PlanRequest {
 
 struct Plan {
   PlannerMode mode = PlannerMode::Energy;
-  QuinticSpline<3> trajectory;
+  QuinticSpline<3> trajectory;     // the drive and its recharging waits (constant pieces)
+  std::vector<bool> piece_is_wait;  // per piece of `trajectory`
   SearchPath path;
   double planned_peak_w = 0;       // P_pmax: dense (100 Hz) peak of P_cons
   double power_limit_w = 0;
-  double duration_s = 0, length_m = 0, energy_wh = 0;
-  double lower_bound_s = 0;        // T_lb along the front end's path
-  double wait_s = 0;               // standing still at the start to recharge before driving
-  double min_soc = 1;              // lowest state of charge along the plan (after the wait)
+  double duration_s = 0;           // driving: trajectory.duration() - wait_s
+  double length_m = 0, energy_wh = 0;  // energy_wh: consumed over the whole trajectory, waits included
+  double lower_bound_s = 0;        // T_lb along the path the trajectory drives
+  double wait_s = 0;               // standing still to recharge, all waits together
+  double min_soc = 1;              // lowest state of charge along the plan
   double planning_time_ms = 0;
   int exactness_rounds = 0;
 };

@@ -33,6 +33,12 @@ class QuinticSpline {
   static QuinticSpline minimum_jerk(const BoundaryState<Dim>& start, const BoundaryState<Dim>& end,
                                     const std::vector<Vector>& inner_waypoints, const std::vector<double>& durations);
 
+  // Resting at `position` for duration_s: one constant piece (a recharging wait).
+  static QuinticSpline at_rest(const Vector& position, double duration_s);
+  // Appends `next`'s pieces; throws std::invalid_argument unless it starts where this one
+  // ends (within 1e-6) — a wait and the drive after it, say.
+  void append(const QuinticSpline& next);
+
   size_t pieces() const { return durations_.size(); }
   double duration() const;
   const std::vector<double>& durations() const { return durations_; }

@@ -12,6 +12,7 @@
 // end to end (through the surface mapping and MINCO's adjoint).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "rtgnav_planner/quintic_spline.hpp"
@@ -35,7 +36,12 @@ struct OptimizerConfig {
   double power_margin_w = 0.0;          // the cap used: P_limit - margin (the exactness loop raises it)
   int samples_per_piece = 16;
   int max_iterations = 300;
+  // The minimiser of the penalised objective: liblbfgs (the default: measured faster at
+  // the same plan, see the README) or Ipopt 3.11 with its limited-memory quasi-Newton
+  // Hessian on the same objective and gradient.
+  enum class Solver { Lbfgs, Ipopt } solver = Solver::Lbfgs;
 };
+OptimizerConfig::Solver parse_solver(const std::string& text);  // 'lbfgs' or 'ipopt'
 
 struct TrajectoryProblem {
   BoundaryState<3> start, end;           // (x, y, psi) with derivatives
@@ -50,7 +56,7 @@ struct OptimizedTrajectory {
   std::vector<double> durations;
   double cost = 0;
   int iterations = 0;
-  int status = 0;  // liblbfgs's return code
+  int status = 0;  // the solver's return code (liblbfgs or Ipopt::ApplicationReturnStatus)
 };
 
 // The objective and its gradient at packed variables x = [q_1..q_{N-1} (3 each), tau_1..tau_N].
@@ -76,6 +82,16 @@ class TrajectoryObjective {
   OptimizerConfig config_;
   double power_limit_w_;
 };
+
+// The two minimisers behind optimize_trajectory: from x0, at most max_iterations.
+struct SolverResult {
+  Eigen::VectorXd x;
+  double cost = 0;
+  int iterations = 0;
+  int status = 0;  // the library's own return code
+};
+SolverResult minimize_with_lbfgs(const TrajectoryObjective& objective, Eigen::VectorXd x0, int max_iterations);
+SolverResult minimize_with_ipopt(const TrajectoryObjective& objective, Eigen::VectorXd x0, int max_iterations);
 
 OptimizedTrajectory optimize_trajectory(const TrajectoryProblem& problem, const terrain::SurfaceMapper& terrain,
                                         const power::PowerConfig& power, const OptimizerConfig& config);
