@@ -6,7 +6,7 @@ terrain:
   size_m: [40.0, 30.0]
   resolution_m: 0.1
   gravity_m_s2: 1.62
-  hills: {count: 6, height_m: [2.0, 2.5], radius_m: [10.0, 14.0]}   # climbs no route avoids
+  hills: {count: 6, height_m: [2.2, 2.7], radius_m: [10.0, 14.0]}   # climbs no route avoids (heights re-tuned when the planner began aiming 2 % inside its kinematic limits)
   craters: {count: 8, diameter_m: [2.0, 8.0], depth_to_diameter: 0.2, rim_height_to_diameter: 0.04}
   rocks: {count: 40, diameter_m: [0.1, 0.5]}
   roughness: {amplitude_m: 0.02, wavelength_m: 1.0}

@@ -67,22 +67,26 @@ TrajectoryObjective::SampleCost TrajectoryObjective::sample_cost(const Eigen::Ve
   // The terrain under the rover: its pitch sets the body speed, its attitude the tilt limit.
   const auto [pose, risk] = terrain_.pose_and_risk(p.x(), p.y(), p.z());
   // Body speed v_B = v_G / cos(phi) (what the wheels drive and the rover's v_max bounds),
-  // longitudinal and lateral acceleration, yaw rate: cubic hinges.
+  // longitudinal and lateral acceleration, yaw rate: cubic hinges aimed limit_margin
+  // inside the limits (a soft penalty settles a little past what it aims at).
+  const double aim = 1.0 - config_.limit_margin;
+  const double v_max = aim * limits.v_max_m_s, a_lon_max = aim * limits.a_lon_max_m_s2,
+               a_lat_max = aim * limits.a_lat_max_m_s2, omega_max = aim * limits.omega_max_rad_s;
   const double cos_pitch = std::cos(pose.pitch_rad), ground_speed_sq = v.x() * v.x() + v.y() * v.y();
-  const Hinge speed = cubic_hinge(ground_speed_sq / (cos_pitch * cos_pitch) - limits.v_max_m_s * limits.v_max_m_s);
+  const Hinge speed = cubic_hinge(ground_speed_sq / (cos_pitch * cos_pitch) - v_max * v_max);
   cost.value += config_.weight_limits * speed.value;
   cost.d_velocity += config_.weight_limits * speed.derivative / (cos_pitch * cos_pitch) * Eigen::Vector3d(2 * v.x(), 2 * v.y(), 0);
   cost.d_position += config_.weight_limits * speed.derivative * 2 * ground_speed_sq * std::sin(pose.pitch_rad) /
                      (cos_pitch * cos_pitch * cos_pitch) * pose.d_pitch;
   const double a_lon = a.x() * c + a.y() * s, a_lat = -a.x() * s + a.y() * c;
-  const Hinge lon = cubic_hinge(a_lon * a_lon - limits.a_lon_max_m_s2 * limits.a_lon_max_m_s2);
-  const Hinge lat = cubic_hinge(a_lat * a_lat - limits.a_lat_max_m_s2 * limits.a_lat_max_m_s2);
+  const Hinge lon = cubic_hinge(a_lon * a_lon - a_lon_max * a_lon_max);
+  const Hinge lat = cubic_hinge(a_lat * a_lat - a_lat_max * a_lat_max);
   cost.value += config_.weight_limits * (lon.value + lat.value);
   cost.d_acceleration += config_.weight_limits * (lon.derivative * 2 * a_lon * Eigen::Vector3d(c, s, 0) +
                                                   lat.derivative * 2 * a_lat * Eigen::Vector3d(-s, c, 0));
   cost.d_position.z() += config_.weight_limits * (lon.derivative * 2 * a_lon * a_lat +
                                                   lat.derivative * 2 * a_lat * (-a_lon));
-  const Hinge yaw_rate = cubic_hinge(v.z() * v.z() - limits.omega_max_rad_s * limits.omega_max_rad_s);
+  const Hinge yaw_rate = cubic_hinge(v.z() * v.z() - omega_max * omega_max);
   cost.value += config_.weight_limits * yaw_rate.value;
   cost.d_velocity.z() += config_.weight_limits * yaw_rate.derivative * 2 * v.z();
 

@@ -74,6 +74,14 @@ TEST(PlannerModes, OnlyEnergyIsWithinTheCapAndFast) {
   EXPECT_LT(energy.duration_s, speedcap.duration_s) << "... but slower than the energy planner";
   EXPECT_GE(energy.duration_s, energy.lower_bound_s * 0.999);
   EXPECT_NEAR(energy.length_m, 30.0, 0.5);
+  // The kinematic limits hold densely too (the hinges aim limit_margin inside them).
+  for (const auto& [mode, plan] : plans) {
+    double fastest = 0;
+    for (const auto& s : planner::evaluate_trajectory(plan.trajectory, terrain, power).samples) {
+      fastest = std::max(fastest, s.v_body_m_s);
+    }
+    EXPECT_LE(fastest, power.rover.limits.v_max_m_s) << planner::to_string(mode);
+  }
 }
 
 TEST(PlannerModes, WaitsToRechargeWhenTheBatteryCannotCoverTheClimb) {

@@ -27,6 +27,7 @@ struct OptimizerConfig {
   double weight_time = 20.0;            // rho_T [cost per second]
   double weight_nonholonomy = 1e4;
   double weight_limits = 1e4;
+  double limit_margin = 0.02;           // kinematic hinges aim this fraction inside the rover's limits
   double weight_risk = 10.0;            // rho_r
   double weight_clearance = 1e4;
   double clearance_m = 1.1;             // half the rover's 2 m width and a margin
