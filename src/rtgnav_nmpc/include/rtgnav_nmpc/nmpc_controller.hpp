@@ -1,0 +1,92 @@
+// The NMPC tracker (paper IV): at each control step, from the measured projected pose,
+// solve NmpcProblem with Ipopt (exact derivatives, MUMPS), warm-started from the previous
+// solution shifted by one step with its multipliers, apply the first input and map it to
+// the body frame, v_B = v / cos(phi), omega_B = omega / cos(xi), with the terrain angles at
+// the current pose (rtgnav_terrain). A solve that fails or runs past its deadline falls
+// back to the last good solution's input for now; after max_failures in a row the command
+// brakes to a stop within the rate limits — never an uncontrolled command.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rtgnav_nmpc/nmpc_problem.hpp"
+#include "rtgnav_nmpc/tracking_reference.hpp"
+#include "rtgnav_terrain/surface_pose.hpp"
+
+namespace rtgnav::nmpc {
+
+struct ControllerConfig {
+  NmpcConfig nmpc;
+  double deadline_s = 0.025;       // half a 20 Hz cycle: Ipopt's max_cpu_time and the wall-time check
+  int max_failures = 3;            // fallbacks in a row before the safe stop
+  double goal_tolerance_m = 0.05;  // past the reference's end and this close: stopped at the goal
+  double end_grace_s = 20.0;       // past the end by more, not at the goal: a stale trajectory (stop)
+  double tolerance = 1e-6;         // Ipopt tol
+  int max_iterations = 100;
+  double power_bias_filter = 0.3;  // weight of a new measured-minus-model sample in the bias
+};
+
+enum class CommandSource {
+  Solved,          // this step's solve
+  Fallback,        // the last good solution's input for now (solve failed or late)
+  SafeStop,        // braking to a stop: too many failures, bad input or no trajectory
+  Arrived,         // at the goal: zero
+};
+const char* to_string(CommandSource source);
+
+struct ControlOutput {
+  double v_m_s = 0, omega_rad_s = 0;            // projected (the NMPC's input)
+  double v_body_m_s = 0, omega_body_rad_s = 0;  // what the wheels are told (/cmd_vel)
+  CommandSource source = CommandSource::SafeStop;
+  int ipopt_status = 0;                         // Ipopt::ApplicationReturnStatus of this step's solve
+  int iterations = 0;
+  double solve_time_ms = 0;
+  double cross_track_error_m = 0;               // lateral error to the reference pose now
+  double speed_error_m_s = 0;                   // previous commanded speed - reference speed now
+  std::string warning;                          // why this step did not solve normally
+};
+
+class NmpcController {
+ public:
+  // `power` is the model of the power-aware mode (copied).
+  explicit NmpcController(const ControllerConfig& config, const power::PowerConfig& power = {});
+  ~NmpcController();
+
+  // One control step at reference time t_s (seconds into the reference) from the
+  // measured pose; `terrain` (may be null: flat) gives the body mapping and, in the
+  // power-aware mode, the angles along the horizon.
+  ControlOutput step(const Eigen::Vector3d& pose, const TrackingReference& reference, double t_s,
+                     const terrain::SurfaceMapper* terrain = nullptr);
+  // Without a trajectory, with a bad one or bad odometry: command zero now (the wheels'
+  // own rate limits brake). After max_failures solver failures step() brakes within the
+  // NMPC's rate limits instead (`immediate` false).
+  ControlOutput stop(const std::string& why, bool immediate = true);
+  // Power-aware mode: the cap now, and a measured power sample with the measured motion
+  // state it was drawn at: the bias is a filtered mean of measured - model(state).
+  void set_power_limit(double limit_w) { power_limit_w_ = limit_w; }
+  void add_power_measurement(double measured_w, const power::MotionState& measured_state);
+  double power_bias_w() const { return power_bias_w_; }
+  // Forget the warm start (a new trajectory).
+  void reset();
+
+  const ControllerConfig& config() const { return config_; }
+  const Eigen::Vector2d& last_input() const { return last_input_; }
+  NmpcProblem& problem();  // for tests: the TNLP behind step()
+
+ private:
+  struct Solver;
+  ControllerConfig config_;
+  power::PowerConfig power_;
+  std::unique_ptr<Solver> solver_;
+  Eigen::Vector2d last_input_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d last_body_scale_ = Eigen::Vector2d::Ones();  // 1/cos(phi), 1/cos(xi) of the last command
+  int failures_ = 0;
+  int steps_since_solution_ = 0;
+  bool have_solution_ = false;
+  double power_limit_w_ = 0, power_bias_w_ = 0;
+  bool have_bias_ = false;
+};
+
+}  // namespace rtgnav::nmpc

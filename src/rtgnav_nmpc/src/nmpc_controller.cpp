@@ -1,0 +1,232 @@
+#include "rtgnav_nmpc/nmpc_controller.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+
+#include <chrono>
+#include <cmath>
+
+#include "rtgnav_nmpc/unicycle_model.hpp"
+#include "rtgnav_power/motion_power.hpp"
+
+namespace rtgnav::nmpc {
+
+const char* to_string(CommandSource source) {
+  switch (source) {
+    case CommandSource::Solved: return "solved";
+    case CommandSource::Fallback: return "fallback";
+    case CommandSource::SafeStop: return "safe_stop";
+    case CommandSource::Arrived: return "arrived";
+  }
+  return "?";
+}
+
+struct NmpcController::Solver {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  Ipopt::SmartPtr<NmpcProblem> problem;
+  // The last good solution (primal, bound and constraint multipliers).
+  Eigen::VectorXd x, z_lower, z_upper, lambda;
+};
+
+NmpcController::NmpcController(const ControllerConfig& config, const power::PowerConfig& power)
+    : config_(config), power_(power), solver_(std::make_unique<Solver>()) {
+  solver_->problem = new NmpcProblem(config.nmpc, power_);
+  solver_->app = IpoptApplicationFactory();
+  auto options = solver_->app->Options();
+  options->SetIntegerValue("print_level", 0);
+  options->SetStringValue("sb", "yes");
+  options->SetNumericValue("tol", config.tolerance);
+  options->SetNumericValue("acceptable_tol", 1e-4);
+  options->SetIntegerValue("max_iter", config.max_iterations);
+  options->SetNumericValue("max_cpu_time", config.deadline_s);
+  // Warm starts: start near the previous optimum, multipliers included, with little push
+  // into the interior and a small barrier parameter.
+  options->SetNumericValue("warm_start_bound_push", 1e-6);
+  options->SetNumericValue("warm_start_bound_frac", 1e-6);
+  options->SetNumericValue("warm_start_slack_bound_push", 1e-6);
+  options->SetNumericValue("warm_start_slack_bound_frac", 1e-6);
+  options->SetNumericValue("warm_start_mult_bound_push", 1e-6);
+  if (solver_->app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("nmpc: Ipopt failed to initialise");
+}
+
+NmpcController::~NmpcController() = default;
+
+NmpcProblem& NmpcController::problem() { return *solver_->problem; }
+
+void NmpcController::reset() {
+  have_solution_ = false;
+  failures_ = 0;
+  steps_since_solution_ = 0;
+}
+
+void NmpcController::add_power_measurement(double measured_w, const power::MotionState& measured_state) {
+  double model_w;
+  try {
+    model_w = power::motion_power(power_.rover, measured_state, power_.options).consumed.value_w;
+  } catch (const std::invalid_argument&) {
+    return;  // a state the model rejects (non-finite, vertical) teaches nothing
+  }
+  const double sample = measured_w - model_w;
+  if (!std::isfinite(sample)) return;
+  power_bias_w_ = have_bias_ ? (1 - config_.power_bias_filter) * power_bias_w_ + config_.power_bias_filter * sample : sample;
+  have_bias_ = true;
+}
+
+ControlOutput NmpcController::stop(const std::string& why, bool immediate) {
+  if (immediate) {
+    last_input_.setZero();
+  } else {  // towards zero within the rate limits
+    const double dv = config_.nmpc.a_max_m_s2 * config_.nmpc.dt_s, dw = config_.nmpc.omegadot_max_rad_s2 * config_.nmpc.dt_s;
+    last_input_.x() -= std::copysign(std::min(std::abs(last_input_.x()), dv), last_input_.x());
+    last_input_.y() -= std::copysign(std::min(std::abs(last_input_.y()), dw), last_input_.y());
+  }
+  have_solution_ = false;
+  ControlOutput out;
+  out.source = CommandSource::SafeStop;
+  out.v_m_s = last_input_.x();
+  out.omega_rad_s = last_input_.y();
+  out.v_body_m_s = out.v_m_s * last_body_scale_.x();
+  out.omega_body_rad_s = out.omega_rad_s * last_body_scale_.y();
+  out.warning = why;
+  return out;
+}
+
+ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingReference& reference, double t_s,
+                                   const terrain::SurfaceMapper* terrain) {
+  if (!pose.allFinite()) return stop("odometry is not finite: stopping");
+  if (!(reference.duration_s() > 0)) return stop("empty trajectory: stopping");
+  if (!std::isfinite(t_s)) return stop("reference time is not finite: stopping");
+  const NmpcConfig& c = config_.nmpc;
+  const int Np = c.prediction_horizon, Nc = c.control_horizon;
+  const double dt = c.dt_s;
+
+  ControlOutput out;
+  const ReferencePoint now = reference.at(t_s);
+  const Eigen::Vector2d offset = pose.head<2>() - now.pose.head<2>();
+  out.cross_track_error_m = -std::sin(now.pose.z()) * offset.x() + std::cos(now.pose.z()) * offset.y();
+  if (t_s >= reference.duration_s() && offset.norm() <= config_.goal_tolerance_m) {
+      last_input_.setZero();
+    have_solution_ = false;
+    out.source = CommandSource::Arrived;
+    return out;
+  }
+  if (t_s > reference.duration_s() + config_.end_grace_s) {
+    return stop("the trajectory ended " + std::to_string(t_s - reference.duration_s()) + " s ago, " +
+                std::to_string(offset.norm()) + " m from its goal: stopping");
+  }
+
+  NmpcInputs inputs;
+  inputs.state = pose;
+  inputs.previous_input = last_input_;
+  double previous_yaw = pose.z();
+  for (int k = 1; k <= Np; ++k) {
+    Eigen::Vector3d p = reference.at(t_s + k * dt).pose;
+    p.z() = previous_yaw + std::remainder(p.z() - previous_yaw, 2 * M_PI);  // unwrapped to the measured yaw
+    previous_yaw = p.z();
+    inputs.state_reference.push_back(p);
+  }
+  for (int k = 0; k < Np; ++k) {
+    const ReferencePoint r = reference.at(t_s + (k + 0.5) * dt);  // the input holds over [t_k, t_k+1]
+    inputs.input_reference.emplace_back(r.v_m_s, r.omega_rad_s);
+    double pitch = 0, attitude = 0;
+    if (terrain) {
+      const Eigen::Vector3d& q = inputs.state_reference[size_t(k)];
+      const terrain::SurfacePose surface = terrain->pose(q.x(), q.y(), q.z());
+      pitch = surface.pitch_rad;
+      attitude = surface.attitude_rad;
+    }
+    inputs.pitch_rad.push_back(pitch);
+    inputs.attitude_rad.push_back(attitude);
+    if (k < Nc) inputs.speed_limit_m_s.push_back(c.v_max_m_s * std::cos(pitch));
+  }
+  inputs.power_limit_w = power_limit_w_;
+  inputs.power_bias_w = power_bias_w_;
+
+  NmpcProblem& problem = *solver_->problem;
+  const int n = problem.variables(), m = problem.constraints();
+  Eigen::VectorXd x(n), z_lower = Eigen::VectorXd::Zero(n), z_upper = Eigen::VectorXd::Zero(n),
+      lambda = Eigen::VectorXd::Zero(m);
+  const bool warm = have_solution_ && steps_since_solution_ == 0;
+  if (warm) {
+    // The last solution shifted by one step; its last state rolled forward.
+    const Eigen::VectorXd& s = solver_->x;
+    for (int k = 1; k < Np; ++k) x.segment<3>(problem.state_index(k, 0)) = s.segment<3>(problem.state_index(k + 1, 0));
+    const Eigen::Vector2d last_u = s.segment<2>(problem.input_index(Nc - 1, 0));
+    x.segment<3>(problem.state_index(Np, 0)) =
+        unicycle_step(s.segment<3>(problem.state_index(Np, 0)), last_u.x(), last_u.y(), dt, false).next;
+    for (int j = 0; j < Nc; ++j) {
+      const int from = problem.input_index(std::min(j + 1, Nc - 1), 0), to = problem.input_index(j, 0);
+      x.segment<2>(to) = s.segment<2>(from);
+      z_lower.segment<2>(to) = solver_->z_lower.segment<2>(from);
+      z_upper.segment<2>(to) = solver_->z_upper.segment<2>(from);
+    }
+    for (int k = 0; k < Np; ++k) lambda.segment<3>(3 * k) = solver_->lambda.segment<3>(3 * std::min(k + 1, Np - 1));
+    for (int j = 0; j < Nc; ++j) {
+      lambda.segment<2>(3 * Np + 2 * j) = solver_->lambda.segment<2>(3 * Np + 2 * std::min(j + 1, Nc - 1));
+    }
+    if (c.power_aware) {
+      for (int k = 0; k < Np; ++k) lambda[3 * Np + 2 * Nc + k] = solver_->lambda[3 * Np + 2 * Nc + std::min(k + 1, Np - 1)];
+    }
+  } else {
+    // Cold: the reference inputs (within bounds), rolled out from the measured pose.
+    Eigen::Vector3d state = pose;
+    for (int k = 0; k < Np; ++k) {
+      const int j = problem.input_of_step(k);
+      Eigen::Vector2d u = inputs.input_reference[size_t(k)];
+      u.x() = std::clamp(u.x(), c.v_min_m_s, inputs.speed_limit_m_s[size_t(j)]);
+      u.y() = std::clamp(u.y(), -c.omega_max_rad_s, c.omega_max_rad_s);
+      if (k < Nc) x.segment<2>(problem.input_index(j, 0)) = u;
+      const Eigen::Vector2d applied = x.segment<2>(problem.input_index(j, 0));
+      state = unicycle_step(state, applied.x(), applied.y(), dt, false).next;
+      x.segment<3>(problem.state_index(k + 1, 0)) = state;
+    }
+  }
+  problem.set_inputs(inputs);
+  problem.set_start(x, z_lower, z_upper, lambda);
+  solver_->app->Options()->SetStringValue("warm_start_init_point", warm ? "yes" : "no");
+  solver_->app->Options()->SetNumericValue("mu_init", warm ? 1e-4 : 0.1);
+
+  const auto started = std::chrono::steady_clock::now();
+  const Ipopt::ApplicationReturnStatus status = solver_->app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(solver_->problem)));
+  out.solve_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  out.ipopt_status = int(status);
+  if (Ipopt::IsValid(solver_->app->Statistics())) out.iterations = solver_->app->Statistics()->IterationCount();
+  const bool solved = (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) &&
+                      out.solve_time_ms <= 1000 * config_.deadline_s && problem.solution().allFinite();
+
+  Eigen::Vector2d u;
+  if (solved) {
+    solver_->x = problem.solution();
+    solver_->z_lower = problem.solution_z_lower();
+    solver_->z_upper = problem.solution_z_upper();
+    solver_->lambda = problem.solution_lambda();
+    have_solution_ = true;
+    steps_since_solution_ = 0;
+    failures_ = 0;
+    u = solver_->x.segment<2>(problem.input_index(0, 0));
+    out.source = CommandSource::Solved;
+  } else {
+    ++failures_;
+    const std::string why = "solve " + std::string(out.solve_time_ms > 1000 * config_.deadline_s ? "ran past its deadline" : "failed") +
+                            " (Ipopt status " + std::to_string(out.ipopt_status) + ", " + std::to_string(failures_) + " in a row)";
+    if (!have_solution_ || failures_ > config_.max_failures) return stop(why + ": braking to a stop", false);
+    ++steps_since_solution_;  // the last good solution's input for this step
+    u = solver_->x.segment<2>(problem.input_index(std::min(steps_since_solution_, Nc - 1), 0));
+    out.source = CommandSource::Fallback;
+    out.warning = why + ": following the last good solution";
+  }
+  last_input_ = u;
+  out.v_m_s = u.x();
+  out.omega_rad_s = u.y();
+  last_body_scale_.setOnes();
+  if (terrain) {
+    const terrain::SurfacePose surface = terrain->pose(pose.x(), pose.y(), pose.z());
+    last_body_scale_ = {1.0 / std::cos(surface.pitch_rad), 1.0 / std::cos(surface.attitude_rad)};
+  }
+  out.v_body_m_s = u.x() * last_body_scale_.x();
+  out.omega_body_rad_s = u.y() * last_body_scale_.y();
+  out.speed_error_m_s = u.x() - now.v_m_s;
+  return out;
+}
+
+}  // namespace rtgnav::nmpc

@@ -1,0 +1,237 @@
+// The NMPC in closed loop with rtgnav_sim's rover kinematics alone (no DDS): a figure-eight
+// on the flat, a curved climb planned by rtgnav_planner, the power-aware mode against a
+// 10 % resistance mismatch, and what happens when solves fail or inputs are bad.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rtgnav_nmpc/nmpc_controller.hpp"
+#include "rtgnav_planner/planner.hpp"
+#include "rtgnav_power/motion_power.hpp"
+#include "rtgnav_sim/rover_kinematics.hpp"
+
+using namespace rtgnav;
+
+namespace {
+
+// A figure-eight (lemniscate of Gerono) x = A sin(theta), y = A/2 sin(2 theta), its phase
+// ramping up from rest over ramp_s so the rover can start on it.
+class FigureEight : public nmpc::TrackingReference {
+ public:
+  FigureEight(double amplitude_m, double period_s, double ramp_s)
+      : A_(amplitude_m), rate_(2 * M_PI / period_s), ramp_s_(ramp_s), duration_s_(ramp_s + period_s) {}
+  double duration_s() const override { return duration_s_; }
+  nmpc::ReferencePoint at(double t) const override {
+    t = std::clamp(t, 0.0, duration_s_);
+    double theta, theta_dot;
+    if (t < ramp_s_) {
+      theta = 0.5 * rate_ * (t - ramp_s_ / M_PI * std::sin(M_PI * t / ramp_s_));
+      theta_dot = 0.5 * rate_ * (1 - std::cos(M_PI * t / ramp_s_));
+    } else {
+      theta = 0.5 * rate_ * ramp_s_ + rate_ * (t - ramp_s_);
+      theta_dot = rate_;
+    }
+    if (t >= duration_s_) theta_dot = 0;
+    const Eigen::Vector2d tangent(A_ * std::cos(theta), A_ * std::cos(2 * theta));        // d(x, y)/dtheta
+    const Eigen::Vector2d bend(-A_ * std::sin(theta), -2 * A_ * std::sin(2 * theta));     // d2(x, y)/dtheta2
+    nmpc::ReferencePoint p;
+    p.pose = {A_ * std::sin(theta), 0.5 * A_ * std::sin(2 * theta), std::atan2(tangent.y(), tangent.x())};
+    p.v_m_s = tangent.norm() * theta_dot;
+    p.omega_rad_s = (tangent.x() * bend.y() - tangent.y() * bend.x()) / tangent.squaredNorm() * theta_dot;
+    return p;
+  }
+
+ private:
+  double A_, rate_, ramp_s_, duration_s_;
+};
+
+terrain::TerrainGrid ground(double slope_x, double size_m = 50) {
+  terrain::TerrainGrid map = terrain::TerrainGrid::covering({-size_m / 2, -size_m / 2}, {size_m, size_m}, 0.1);
+  map.add_layer("traversability", 1.0f);
+  for (size_t row = 0; row < map.rows(); ++row) {
+    for (size_t col = 0; col < map.cols(); ++col) map.height_at_node(col, row) = float(slope_x * map.node_position(col, row).x());
+  }
+  return map;
+}
+
+struct ClosedLoop {
+  double rms_lateral_m = 0, rms_speed_m_s = 0, peak_true_w = 0, peak_time_s = 0, max_bias_w = 0;
+  int steps = 0, solved = 0, fallbacks = 0, stops = 0;
+  double max_solve_ms = 0;
+};
+
+// Runs the controller against the kinematics at its control rate for the reference's
+// duration (plus settle_s). The power the rover truly draws is `truth`'s model at the
+// kinematics' state; in the power-aware mode it is fed back as the measurement.
+ClosedLoop run(nmpc::NmpcController& controller, const nmpc::TrackingReference& reference,
+               const terrain::SurfaceMapper& mapper, const power::RoverParameters& truth, double settle_s = 2.0) {
+  const auto& config = controller.config().nmpc;
+  sim::KinematicsLimits limits;
+  limits.v_max_m_s = 1.0;
+  limits.omega_max_rad_s = config.omega_max_rad_s;
+  limits.a_max_m_s2 = config.a_max_m_s2;
+  limits.omegadot_max_rad_s2 = config.omegadot_max_rad_s2;
+  const nmpc::ReferencePoint start = reference.at(0);
+  sim::RoverKinematics rover(mapper, limits, start.pose.x(), start.pose.y(), start.pose.z());
+  ClosedLoop result;
+  double lateral2 = 0, speed2 = 0;
+  const double dt = config.dt_s;
+  for (double t = 0; t < reference.duration_s() + settle_s; t += dt) {
+    const auto& s = rover.state();
+    const nmpc::ControlOutput out = controller.step({s.x_m, s.y_m, s.psi_rad}, reference, t, &mapper);
+    rover.command(out.v_body_m_s, out.omega_body_rad_s, rover.time_s());
+    rover.step_to(rover.time_s() + dt);
+    ++result.steps;
+    result.solved += out.source == nmpc::CommandSource::Solved;
+    result.fallbacks += out.source == nmpc::CommandSource::Fallback;
+    result.stops += out.source == nmpc::CommandSource::SafeStop;
+    if (!out.warning.empty()) std::printf("t = %.2f s: %s\n", t, out.warning.c_str());
+    result.max_solve_ms = std::max(result.max_solve_ms, out.solve_time_ms);
+    // Errors after the step, against the reference at the same time.
+    const auto& after = rover.state();
+    const nmpc::ReferencePoint r = reference.at(t + dt);
+    const Eigen::Vector2d e(after.x_m - r.pose.x(), after.y_m - r.pose.y());
+    const double lateral = -std::sin(r.pose.z()) * e.x() + std::cos(r.pose.z()) * e.y();
+    lateral2 += lateral * lateral;
+    // The kinematics report the mean speed over the step: against the reference's mid-step speed.
+    speed2 += std::pow(after.v_projected_m_s - reference.at(t + 0.5 * dt).v_m_s, 2);
+    const power::MotionState state = rover.motion_state();
+    const double true_w = power::motion_power(truth, state).consumed.value_w;
+    if (true_w > result.peak_true_w) result.peak_time_s = t;
+    result.peak_true_w = std::max(result.peak_true_w, true_w);
+    result.max_bias_w = std::max(result.max_bias_w, controller.power_bias_w());
+    controller.add_power_measurement(true_w, state);
+  }
+  result.rms_lateral_m = std::sqrt(lateral2 / result.steps);
+  result.rms_speed_m_s = std::sqrt(speed2 / result.steps);
+  std::printf("closed loop: %d steps, rms lateral %.4f m, rms speed %.4f m/s, peak %.2f W at %.2f s, %d solved, %d fallbacks, "
+              "%d stops, slowest solve %.1f ms\n",
+              result.steps, result.rms_lateral_m, result.rms_speed_m_s, result.peak_true_w, result.peak_time_s, result.solved,
+              result.fallbacks, result.stops, result.max_solve_ms);
+  return result;
+}
+
+nmpc::ControllerConfig generous_deadline() {
+  nmpc::ControllerConfig config;
+  config.deadline_s = 1.0;  // tests check behaviour, not timing (the benchmark does)
+  return config;
+}
+
+TEST(NmpcClosedLoop, TracksAFigureEight) {
+  const terrain::TerrainGrid map = ground(0.0);
+  const terrain::SurfaceMapper mapper(map);
+  nmpc::NmpcController controller(generous_deadline());
+  const FigureEight eight(3.0, 40.0, 8.0);
+  const ClosedLoop loop = run(controller, eight, mapper, power::RoverParameters{});
+  EXPECT_LT(loop.rms_lateral_m, 0.05);
+  EXPECT_LT(loop.rms_speed_m_s, 0.03);
+  EXPECT_EQ(loop.fallbacks, 0);
+  EXPECT_EQ(loop.stops, 0);
+}
+
+TEST(NmpcClosedLoop, TracksACurvedClimbFromThePlanner) {
+  const terrain::TerrainGrid map = ground(std::tan(8 * M_PI / 180));
+  const terrain::SurfaceMapper mapper(map);
+  const power::PowerConfig power;
+  planner::PlanRequest request;
+  request.start_pose = {-15, -8, 0};
+  request.goal_pose = {10, 6, 0.6};
+  const planner::Plan plan = planner::plan_trajectory(map, mapper, power, request, planner::PlannerMode::Energy);
+  const nmpc::SplineReference reference(plan.trajectory);
+  nmpc::NmpcController controller(generous_deadline());
+  const ClosedLoop loop = run(controller, reference, mapper, power.rover);
+  EXPECT_LT(loop.rms_lateral_m, 0.05);
+  EXPECT_LT(loop.rms_speed_m_s, 0.03);
+  EXPECT_EQ(loop.fallbacks, 0);
+  EXPECT_EQ(loop.stops, 0);
+}
+
+// The paper's mode tracks the planned power profile and goes over the cap when the world
+// resists 10 % more than the model says; the power-aware mode, fed the measured power,
+// holds the closed loop's peak at the cap.
+TEST(NmpcClosedLoop, PowerAwareModeHoldsTheCapUnderAResistanceMismatch) {
+  const terrain::TerrainGrid map = ground(std::tan(10 * M_PI / 180));
+  const terrain::SurfaceMapper mapper(map);
+  const power::PowerConfig power;  // the paper's rover, cap 200 W
+  planner::PlanRequest request;
+  request.start_pose = {-18, 0, 0};
+  request.goal_pose = {12, 0, 0};
+  const planner::Plan plan = planner::plan_trajectory(map, mapper, power, request, planner::PlannerMode::Energy);
+  std::printf("planned peak %.2f W of %.2f W\n", plan.planned_peak_w, plan.power_limit_w);
+  const nmpc::SplineReference reference(plan.trajectory);
+  power::RoverParameters truth = power.rover;
+  truth.resistance.c0_n *= 1.1;
+  truth.resistance.c1_n_s_m *= 1.1;
+  truth.resistance.c2_n_s2_m2 *= 1.1;
+
+  nmpc::NmpcController paper(generous_deadline(), power);
+  const ClosedLoop followed = run(paper, reference, mapper, truth);
+  EXPECT_GT(followed.peak_true_w, plan.power_limit_w) << "the paper's mode follows the plan into the mismatch";
+
+  nmpc::ControllerConfig config = generous_deadline();
+  config.nmpc.power_aware = true;
+  nmpc::NmpcController aware(config, power);
+  aware.set_power_limit(plan.power_limit_w);
+  const ClosedLoop held = run(aware, reference, mapper, truth, 6.0);
+  EXPECT_LE(held.peak_true_w, plan.power_limit_w);
+  EXPECT_EQ(held.fallbacks + held.stops, 0);
+  std::printf("largest bias learned: %.2f W\n", held.max_bias_w);
+  EXPECT_GT(held.max_bias_w, 1.0) << "measured above the model";
+}
+
+// An infeasible bound (a cap below the base load) injected mid-run: the controller follows
+// its last good solution for max_failures steps, then brakes to a stop within its rate
+// limits; bad inputs stop it at once with a warning.
+TEST(NmpcController, FallsBackThenStopsAndRefusesBadInput) {
+  const terrain::TerrainGrid map = ground(0.0);
+  const terrain::SurfaceMapper mapper(map);
+  nmpc::ControllerConfig config = generous_deadline();
+  config.nmpc.power_aware = true;
+  nmpc::NmpcController controller(config, power::PowerConfig{});
+  controller.set_power_limit(200.0);
+  const FigureEight eight(3.0, 40.0, 8.0);
+  sim::RoverKinematics rover(mapper, {}, 0, 0, eight.at(0).pose.z());
+  double t = 0;
+  auto step = [&] {
+    const auto& s = rover.state();
+    const nmpc::ControlOutput out = controller.step({s.x_m, s.y_m, s.psi_rad}, eight, t, &mapper);
+    rover.command(out.v_body_m_s, out.omega_body_rad_s, rover.time_s());
+    rover.step_to(rover.time_s() + config.nmpc.dt_s);
+    t += config.nmpc.dt_s;
+    return out;
+  };
+  for (int i = 0; i < 200; ++i) ASSERT_EQ(step().source, nmpc::CommandSource::Solved) << i;
+  const double speed = controller.last_input().x();
+  EXPECT_GT(speed, 0.3);
+  controller.set_power_limit(50.0);  // below the 100 W base load: no input satisfies it
+  for (int i = 0; i < config.max_failures; ++i) {
+    const auto out = step();
+    EXPECT_EQ(out.source, nmpc::CommandSource::Fallback) << i;
+    EXPECT_FALSE(out.warning.empty());
+  }
+  double previous = controller.last_input().x();
+  for (int i = 0; i < 40; ++i) {
+    const auto out = step();
+    EXPECT_EQ(out.source, nmpc::CommandSource::SafeStop) << i;
+    EXPECT_LE(out.v_m_s, previous + 1e-12);
+    EXPECT_GE(out.v_m_s, previous - config.nmpc.a_max_m_s2 * config.nmpc.dt_s - 1e-12) << "within the rate limit";
+    previous = out.v_m_s;
+  }
+  EXPECT_EQ(previous, 0.0) << "stopped";
+  controller.set_power_limit(200.0);
+  EXPECT_EQ(step().source, nmpc::CommandSource::Solved) << "solvable again: tracking resumes";
+
+  const auto nan_pose = controller.step({NAN, 0, 0}, eight, t, &mapper);
+  EXPECT_EQ(nan_pose.source, nmpc::CommandSource::SafeStop);
+  EXPECT_EQ(nan_pose.v_body_m_s, 0.0);
+  EXPECT_NE(nan_pose.warning.find("odometry"), std::string::npos) << nan_pose.warning;
+  const nmpc::SplineReference empty{planner::QuinticSpline<3>{}};
+  const auto no_pieces = controller.step({0, 0, 0}, empty, 0.0, &mapper);
+  EXPECT_EQ(no_pieces.v_body_m_s, 0.0);
+  EXPECT_NE(no_pieces.warning.find("empty"), std::string::npos) << no_pieces.warning;
+  const auto stale = controller.step({0, 0, 0}, eight, eight.duration_s() + 30.0, &mapper);
+  EXPECT_EQ(stale.v_body_m_s, 0.0);
+  EXPECT_NE(stale.warning.find("ended"), std::string::npos) << stale.warning;
+}
+
+}  // namespace
