@@ -9,7 +9,8 @@ set(msg_files
   msg/PowerStatus.msg
   msg/SplineTrajectory.msg
   msg/TerrainLayer.msg
-  msg/TerrainMap.msg)
+  msg/TerrainMap.msg
+  msg/TrackingStatus.msg)
 set(dependencies builtin_interfaces std_msgs nav_msgs)
 
 find_package(rosidl_default_generators QUIET)

@@ -10,6 +10,7 @@
 #include "rtgnav_msgs/msg/PowerStatusPubSubTypes.h"
 #include "rtgnav_msgs/msg/SplineTrajectoryPubSubTypes.h"
 #include "rtgnav_msgs/msg/TerrainMapPubSubTypes.h"
+#include "rtgnav_msgs/msg/TrackingStatusPubSubTypes.h"
 
 using rtgnav_tests::Bytes;
 using rtgnav_tests::deserialize;
@@ -104,6 +105,24 @@ TEST(RtgnavMsgs, SplineTrajectory) {
   m.planned_energy_wh(0.15);
   m.planning_time_s(0.08);
   expect_round_trip<rtgnav_msgs::msg::SplineTrajectoryPubSubType>(m);
+}
+
+TEST(RtgnavMsgs, TrackingStatus) {
+  rtgnav_msgs::msg::TrackingStatus m;
+  m.header(header("map"));
+  m.trajectory_id(7);
+  m.mode(rtgnav_msgs::msg::TrackingStatus_Constants::MODE_POWER_AWARE);
+  m.source(rtgnav_msgs::msg::TrackingStatus_Constants::SOURCE_FALLBACK);
+  m.warning("solve failed");
+  m.cross_track_error_m(-0.02);
+  m.speed_error_m_s(0.01);
+  m.solve_time_s(0.003);
+  m.iterations(6);
+  m.solver_status(-1);
+  m.commanded_speed_m_s(0.8);
+  m.commanded_yaw_rate_rad_s(-0.1);
+  m.power_bias_w(2.5);
+  expect_round_trip<rtgnav_msgs::msg::TrackingStatusPubSubType>(m);
 }
 
 TEST(RtgnavMsgs, TerrainMap) {

@@ -21,6 +21,13 @@ const char* to_string(CommandSource source) {
   return "?";
 }
 
+TerrainAnglesAt angles_on(const terrain::SurfaceMapper& mapper) {
+  return [&mapper](const Eigen::Vector3d& pose) {
+    const terrain::SurfacePose surface = mapper.pose(pose.x(), pose.y(), pose.z());
+    return TerrainAngles{surface.pitch_rad, surface.attitude_rad};
+  };
+}
+
 struct NmpcController::Solver {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   Ipopt::SmartPtr<NmpcProblem> problem;
@@ -92,7 +99,7 @@ ControlOutput NmpcController::stop(const std::string& why, bool immediate) {
 }
 
 ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingReference& reference, double t_s,
-                                   const terrain::SurfaceMapper* terrain) {
+                                   const TerrainAnglesAt& angles) {
   if (!pose.allFinite()) return stop("odometry is not finite: stopping");
   if (!(reference.duration_s() > 0)) return stop("empty trajectory: stopping");
   if (!std::isfinite(t_s)) return stop("reference time is not finite: stopping");
@@ -128,16 +135,10 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
   for (int k = 0; k < Np; ++k) {
     const ReferencePoint r = reference.at(t_s + (k + 0.5) * dt);  // the input holds over [t_k, t_k+1]
     inputs.input_reference.emplace_back(r.v_m_s, r.omega_rad_s);
-    double pitch = 0, attitude = 0;
-    if (terrain) {
-      const Eigen::Vector3d& q = inputs.state_reference[size_t(k)];
-      const terrain::SurfacePose surface = terrain->pose(q.x(), q.y(), q.z());
-      pitch = surface.pitch_rad;
-      attitude = surface.attitude_rad;
-    }
-    inputs.pitch_rad.push_back(pitch);
-    inputs.attitude_rad.push_back(attitude);
-    if (k < Nc) inputs.speed_limit_m_s.push_back(c.v_max_m_s * std::cos(pitch));
+    const TerrainAngles along = angles ? angles(inputs.state_reference[size_t(k)]) : TerrainAngles{};
+    inputs.pitch_rad.push_back(along.pitch_rad);
+    inputs.attitude_rad.push_back(along.attitude_rad);
+    if (k < Nc) inputs.speed_limit_m_s.push_back(c.v_max_m_s * std::cos(along.pitch_rad));
   }
   inputs.power_limit_w = power_limit_w_;
   inputs.power_bias_w = power_bias_w_;
@@ -218,11 +219,8 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
   last_input_ = u;
   out.v_m_s = u.x();
   out.omega_rad_s = u.y();
-  last_body_scale_.setOnes();
-  if (terrain) {
-    const terrain::SurfacePose surface = terrain->pose(pose.x(), pose.y(), pose.z());
-    last_body_scale_ = {1.0 / std::cos(surface.pitch_rad), 1.0 / std::cos(surface.attitude_rad)};
-  }
+  const TerrainAngles here = angles ? angles(pose) : TerrainAngles{};
+  last_body_scale_ = {1.0 / std::cos(here.pitch_rad), 1.0 / std::cos(here.attitude_rad)};
   out.v_body_m_s = u.x() * last_body_scale_.x();
   out.omega_body_rad_s = u.y() * last_body_scale_.y();
   out.speed_error_m_s = u.x() - now.v_m_s;

@@ -78,7 +78,7 @@ ClosedLoop run(nmpc::NmpcController& controller, const nmpc::TrackingReference& 
   const double dt = config.dt_s;
   for (double t = 0; t < reference.duration_s() + settle_s; t += dt) {
     const auto& s = rover.state();
-    const nmpc::ControlOutput out = controller.step({s.x_m, s.y_m, s.psi_rad}, reference, t, &mapper);
+    const nmpc::ControlOutput out = controller.step({s.x_m, s.y_m, s.psi_rad}, reference, t, nmpc::angles_on(mapper));
     rover.command(out.v_body_m_s, out.omega_body_rad_s, rover.time_s());
     rover.step_to(rover.time_s() + dt);
     ++result.steps;
@@ -194,7 +194,7 @@ TEST(NmpcController, FallsBackThenStopsAndRefusesBadInput) {
   double t = 0;
   auto step = [&] {
     const auto& s = rover.state();
-    const nmpc::ControlOutput out = controller.step({s.x_m, s.y_m, s.psi_rad}, eight, t, &mapper);
+    const nmpc::ControlOutput out = controller.step({s.x_m, s.y_m, s.psi_rad}, eight, t, nmpc::angles_on(mapper));
     rover.command(out.v_body_m_s, out.omega_body_rad_s, rover.time_s());
     rover.step_to(rover.time_s() + config.nmpc.dt_s);
     t += config.nmpc.dt_s;
@@ -221,15 +221,15 @@ TEST(NmpcController, FallsBackThenStopsAndRefusesBadInput) {
   controller.set_power_limit(200.0);
   EXPECT_EQ(step().source, nmpc::CommandSource::Solved) << "solvable again: tracking resumes";
 
-  const auto nan_pose = controller.step({NAN, 0, 0}, eight, t, &mapper);
+  const auto nan_pose = controller.step({NAN, 0, 0}, eight, t, nmpc::angles_on(mapper));
   EXPECT_EQ(nan_pose.source, nmpc::CommandSource::SafeStop);
   EXPECT_EQ(nan_pose.v_body_m_s, 0.0);
   EXPECT_NE(nan_pose.warning.find("odometry"), std::string::npos) << nan_pose.warning;
   const nmpc::SplineReference empty{planner::QuinticSpline<3>{}};
-  const auto no_pieces = controller.step({0, 0, 0}, empty, 0.0, &mapper);
+  const auto no_pieces = controller.step({0, 0, 0}, empty, 0.0, nmpc::angles_on(mapper));
   EXPECT_EQ(no_pieces.v_body_m_s, 0.0);
   EXPECT_NE(no_pieces.warning.find("empty"), std::string::npos) << no_pieces.warning;
-  const auto stale = controller.step({0, 0, 0}, eight, eight.duration_s() + 30.0, &mapper);
+  const auto stale = controller.step({0, 0, 0}, eight, eight.duration_s() + 30.0, nmpc::angles_on(mapper));
   EXPECT_EQ(stale.v_body_m_s, 0.0);
   EXPECT_NE(stale.warning.find("ended"), std::string::npos) << stale.warning;
 }

@@ -138,6 +138,28 @@ QuinticSpline<Dim> QuinticSpline<Dim>::minimum_jerk(const BoundaryState<Dim>& st
 }
 
 template <int Dim>
+QuinticSpline<Dim> QuinticSpline<Dim>::from_pieces(const std::vector<double>& durations,
+                                                   const std::vector<Coefficients>& coefficients) {
+  if (durations.size() != coefficients.size()) {
+    throw std::invalid_argument("quintic spline: " + std::to_string(durations.size()) + " durations but " +
+                                std::to_string(coefficients.size()) + " pieces of coefficients");
+  }
+  for (size_t i = 0; i < durations.size(); ++i) {
+    if (!(durations[i] > 0) || !std::isfinite(durations[i])) {
+      throw std::invalid_argument("quintic spline: piece " + std::to_string(i) + " lasts " +
+                                  std::to_string(durations[i]) + " s (must be > 0)");
+    }
+    if (!coefficients[i].allFinite()) {
+      throw std::invalid_argument("quintic spline: piece " + std::to_string(i) + " has a non-finite coefficient");
+    }
+  }
+  QuinticSpline spline;
+  spline.durations_ = durations;
+  spline.coefficients_ = coefficients;
+  return spline;
+}
+
+template <int Dim>
 QuinticSpline<Dim> QuinticSpline<Dim>::at_rest(const Vector& position, double duration_s) {
   if (!(duration_s > 0) || !std::isfinite(duration_s)) {
     throw std::invalid_argument("quintic spline: a rest of " + std::to_string(duration_s) + " s must be > 0");

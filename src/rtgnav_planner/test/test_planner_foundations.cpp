@@ -141,6 +141,15 @@ TEST(QuinticSpline, RestsAndAppendsAtTheEnd) {
       << "a rest has no jerk";
   EXPECT_THROW(spline.append(QuinticSpline<2>::at_rest({1.0, 1.0}, 1.0)), std::invalid_argument) << "a jump";
   EXPECT_THROW(QuinticSpline<2>::at_rest({0.0, 0.0}, 0.0), std::invalid_argument);
+  // Rebuilt from its pieces (as a received message is), it is the same curve.
+  std::vector<QuinticSpline<2>::Coefficients> pieces;
+  for (size_t i = 0; i < spline.pieces(); ++i) pieces.push_back(spline.coefficients(i));
+  const auto rebuilt = QuinticSpline<2>::from_pieces(spline.durations(), pieces);
+  for (double t = 0; t <= 9.0; t += 0.25) EXPECT_EQ(rebuilt.position(t), spline.position(t)) << t;
+  EXPECT_THROW(QuinticSpline<2>::from_pieces({1.0}, {}), std::invalid_argument);
+  EXPECT_THROW(QuinticSpline<2>::from_pieces({-1.0}, {pieces[0]}), std::invalid_argument);
+  pieces[0](2, 1) = NAN;
+  EXPECT_THROW(QuinticSpline<2>::from_pieces({1.0}, {pieces[0]}), std::invalid_argument);
 }
 
 terrain::TerrainGrid field(const std::function<double(double, double)>& height,

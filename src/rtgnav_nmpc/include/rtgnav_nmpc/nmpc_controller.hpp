@@ -7,6 +7,7 @@
 // brakes to a stop within the rate limits — never an uncontrolled command.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +17,15 @@
 #include "rtgnav_terrain/surface_pose.hpp"
 
 namespace rtgnav::nmpc {
+
+// The terrain angles at a projected pose (x, y, psi): pitch along the heading and attitude
+// (the tilt of the body z axis). From a map (angles_on) or, in the component, from the
+// odometry's attitude.
+struct TerrainAngles {
+  double pitch_rad = 0, attitude_rad = 0;
+};
+using TerrainAnglesAt = std::function<TerrainAngles(const Eigen::Vector3d& pose)>;
+TerrainAnglesAt angles_on(const terrain::SurfaceMapper& mapper);  // the mapper must outlive it
 
 struct ControllerConfig {
   NmpcConfig nmpc;
@@ -55,10 +65,10 @@ class NmpcController {
   ~NmpcController();
 
   // One control step at reference time t_s (seconds into the reference) from the
-  // measured pose; `terrain` (may be null: flat) gives the body mapping and, in the
-  // power-aware mode, the angles along the horizon.
+  // measured pose; `angles` (empty: flat) gives the body mapping at the pose, the speed
+  // limit v_max cos(phi) and, in the power-aware mode, the angles along the horizon.
   ControlOutput step(const Eigen::Vector3d& pose, const TrackingReference& reference, double t_s,
-                     const terrain::SurfaceMapper* terrain = nullptr);
+                     const TerrainAnglesAt& angles = {});
   // Without a trajectory, with a bad one or bad odometry: command zero now (the wheels'
   // own rate limits brake). After max_failures solver failures step() brakes within the
   // NMPC's rate limits instead (`immediate` false).

@@ -33,6 +33,9 @@ class QuinticSpline {
   static QuinticSpline minimum_jerk(const BoundaryState<Dim>& start, const BoundaryState<Dim>& end,
                                     const std::vector<Vector>& inner_waypoints, const std::vector<double>& durations);
 
+  // From its pieces (a received rtgnav_msgs/SplineTrajectory): throws std::invalid_argument
+  // naming the piece with a duration <= 0 or a non-finite coefficient, or a size mismatch.
+  static QuinticSpline from_pieces(const std::vector<double>& durations, const std::vector<Coefficients>& coefficients);
   // Resting at `position` for duration_s: one constant piece (a recharging wait).
   static QuinticSpline at_rest(const Vector& position, double duration_s);
   // Appends `next`'s pieces; throws std::invalid_argument unless it starts where this one

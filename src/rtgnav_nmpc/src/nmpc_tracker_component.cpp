@@ -1,0 +1,218 @@
+// nmpc_tracker: tracks /trajectory with rtgnav_nmpc's controller from /odom, publishing
+// /cmd_vel (body speed and yaw rate) at control_rate_hz and ~/status (TrackingStatus) every
+// step. Without a trajectory it holds still (zero twist); a new trajectory is tracked from
+// its start time, the inputs continuing from the last command (rate limits: no jump); a
+// trajectory that is empty, malformed or already over is refused with a warning and the
+// rover stopped. The terrain angles for the body mapping come from the odometry's attitude
+// (the rover sits on the terrain); the power-aware mode takes the cap and the measured power
+// from /power/status.
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include "geometry_msgs/msg/twist.hpp"
+#include "nav_msgs/msg/odometry.hpp"
+#include "rtgnav_core/component.hpp"
+#include "rtgnav_msgs/msg/power_status.hpp"
+#include "rtgnav_msgs/msg/spline_trajectory.hpp"
+#include "rtgnav_msgs/msg/tracking_status.hpp"
+#include "rtgnav_nmpc/nmpc_controller.hpp"
+#include "rtgnav_power/motion_power.hpp"
+
+namespace rtgnav_nmpc {
+
+using namespace rtgnav;
+namespace Tracking = rtgnav_msgs::msg::TrackingStatus_Constants;
+
+// Projected pose (x, y, yaw) and terrain angles from a 3D odometry pose.
+struct OdometryPose {
+  Eigen::Vector3d pose;
+  nmpc::TerrainAngles angles;
+};
+OdometryPose odometry_pose(const nav_msgs::msg::Odometry& odom) {
+  const auto& p = odom.pose().pose();
+  const Eigen::Quaterniond q(p.orientation().w(), p.orientation().x(), p.orientation().y(), p.orientation().z());
+  const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
+  OdometryPose out;
+  out.pose = {p.position().x(), p.position().y(), std::atan2(R(1, 0), R(0, 0))};  // heading of body x
+  out.angles.pitch_rad = std::asin(std::clamp(R(2, 0), -1.0, 1.0));                // body x above the horizontal
+  out.angles.attitude_rad = std::acos(std::clamp(R(2, 2), -1.0, 1.0));             // body z from the vertical
+  return out;
+}
+
+planner::QuinticSpline<3> spline_from(const rtgnav_msgs::msg::SplineTrajectory& message) {
+  const size_t pieces = message.piece_durations_s().size();
+  if (pieces == 0) throw std::invalid_argument("it has no pieces");
+  for (const auto* axis : {&message.coefficients_x(), &message.coefficients_y(), &message.coefficients_yaw()}) {
+    if (axis->size() != 6 * pieces) {
+      throw std::invalid_argument(std::to_string(pieces) + " pieces need " + std::to_string(6 * pieces) +
+                                  " coefficients per axis, got " + std::to_string(axis->size()));
+    }
+  }
+  std::vector<planner::QuinticSpline<3>::Coefficients> coefficients(pieces);
+  for (size_t i = 0; i < pieces; ++i) {
+    for (int k = 0; k < 6; ++k) {
+      coefficients[i](k, 0) = message.coefficients_x()[6 * i + size_t(k)];
+      coefficients[i](k, 1) = message.coefficients_y()[6 * i + size_t(k)];
+      coefficients[i](k, 2) = message.coefficients_yaw()[6 * i + size_t(k)];
+    }
+  }
+  return planner::QuinticSpline<3>::from_pieces(message.piece_durations_s(), coefficients);
+}
+
+class NmpcTrackerComponent : public Node {
+ public:
+  explicit NmpcTrackerComponent(const NodeOptions& options) : Node("nmpc_tracker", options) {
+    const std::string power_file = declare_parameter<std::string>("power_config_file", "");
+    power_ = power_file.empty() ? power::PowerConfig{} : power::load_power_config(power_file);
+    const std::string mode = declare_parameter<std::string>("mode", "paper");
+    if (mode != "paper" && mode != "power_aware") {
+      throw std::invalid_argument("nmpc_tracker: parameter 'mode' is '" + mode + "' (paper, power_aware)");
+    }
+    const double rate_hz = declare_parameter<double>("control_rate_hz", 20.0);
+    if (!(rate_hz > 0)) throw std::invalid_argument("nmpc_tracker: parameter 'control_rate_hz' must be > 0");
+    nmpc::ControllerConfig config;
+    config.nmpc.dt_s = 1.0 / rate_hz;
+    config.nmpc.power_aware = mode == "power_aware";
+    config.nmpc.prediction_horizon = int(declare_parameter<int64_t>("prediction_horizon", 20));
+    config.nmpc.control_horizon = int(declare_parameter<int64_t>("control_horizon", 10));
+    config.nmpc.power_margin_w = declare_parameter<double>("power_margin_w", config.nmpc.power_margin_w);
+    config.deadline_s = declare_parameter<double>("deadline_s", config.deadline_s);
+    config.max_failures = int(declare_parameter<int64_t>("max_failures", config.max_failures));
+    const auto& limits = power_.rover.limits;
+    config.nmpc.v_max_m_s = limits.v_max_m_s;
+    config.nmpc.omega_max_rad_s = limits.omega_max_rad_s;
+    config.nmpc.a_max_m_s2 = limits.a_lon_max_m_s2;
+    stale_after_s_ = declare_parameter<double>("stale_trajectory_s", 1.0);
+    controller_ = std::make_unique<nmpc::NmpcController>(config, power_);
+    controller_->set_power_limit(power_.nominal_limit_w() + power_.battery.max_discharge_w);  // until /power/status
+    mode_ = config.nmpc.power_aware ? Tracking::MODE_POWER_AWARE : Tracking::MODE_PAPER;
+
+    cmd_publisher_ = create_publisher<geometry_msgs::msg::Twist>("/cmd_vel", QoS(10));
+    status_publisher_ = create_publisher<rtgnav_msgs::msg::TrackingStatus>("~/status", QoS(10));
+    trajectory_subscription_ = create_subscription<rtgnav_msgs::msg::SplineTrajectory>(
+        "/trajectory", TransientLocalQoS(1),
+        [this](const rtgnav_msgs::msg::SplineTrajectory& message) { take(message); });
+    odom_subscription_ = create_subscription<nav_msgs::msg::Odometry>(
+        "/odom", SensorDataQoS(), [this](std::shared_ptr<const nav_msgs::msg::Odometry> odom) { measure(std::move(odom)); });
+    power_subscription_ = create_subscription<rtgnav_msgs::msg::PowerStatus>(
+        "/power/status", QoS(10), [this](const rtgnav_msgs::msg::PowerStatus& status) {
+          if (std::isfinite(status.limit_w())) controller_->set_power_limit(status.limit_w());
+          if (measured_state_ && std::isfinite(status.consumed_w())) {
+            controller_->add_power_measurement(status.consumed_w(), *measured_state_);
+          }
+        });
+    timer_ = create_timer(Duration::from_seconds(config.nmpc.dt_s), [this] { control(); });
+  }
+
+ private:
+  void take(const rtgnav_msgs::msg::SplineTrajectory& message) {
+    try {
+      planner::QuinticSpline<3> spline = spline_from(message);
+      const Time start(message.start_time());
+      const double ended_s = (now() - start).seconds() - spline.duration();
+      if (ended_s > stale_after_s_) {
+        throw std::invalid_argument("it ended " + std::to_string(ended_s) + " s ago");
+      }
+      reference_.emplace(std::move(spline));
+      start_ = start;
+      trajectory_id_ = message.trajectory_id();
+      controller_->reset();  // a new problem: no warm start from the old one (inputs continue)
+      RTGNAV_INFO(get_logger(), "tracking trajectory %u (%.1f s)", trajectory_id_, reference_->duration_s());
+    } catch (const std::exception& error) {
+      reference_.reset();
+      trajectory_id_ = message.trajectory_id();
+      refusal_ = "refused trajectory " + std::to_string(message.trajectory_id()) + ": " + error.what() + "; stopping";
+      RTGNAV_WARN(get_logger(), "%s", refusal_.c_str());
+    }
+  }
+
+  // The odometry, and the projected motion state it implies for the power bias.
+  void measure(std::shared_ptr<const nav_msgs::msg::Odometry> odom) {
+    const OdometryPose here = odometry_pose(*odom);
+    power::MotionState state;
+    const double v = odom->twist().twist().linear().x() * std::cos(here.angles.pitch_rad);
+    const double omega = odom->twist().twist().angular().z() * std::cos(here.angles.attitude_rad);
+    state.xdot_m_s = v * std::cos(here.pose.z());
+    state.ydot_m_s = v * std::sin(here.pose.z());
+    state.psi_rad = here.pose.z();
+    state.omega_rad_s = omega;
+    state.phi_rad = here.angles.pitch_rad;
+    state.xi_rad = here.angles.attitude_rad;
+    if (odom_) {
+      const double dt = (Time(odom->header().stamp()) - Time(odom_->header().stamp())).seconds();
+      if (dt > 1e-4 && measured_state_) {  // accelerations by differences of consecutive odometry
+        state.xddot_m_s2 = (state.xdot_m_s - measured_state_->xdot_m_s) / dt;
+        state.yddot_m_s2 = (state.ydot_m_s - measured_state_->ydot_m_s) / dt;
+        state.omegadot_rad_s2 = (omega - measured_state_->omega_rad_s) / dt;
+      }
+    }
+    measured_state_ = state;
+    odom_ = std::move(odom);
+  }
+
+  void control() {
+    nmpc::ControlOutput out;
+    uint8_t source;
+    if (!reference_) {
+      out = controller_->stop(refusal_.empty() ? "" : refusal_);
+      source = refusal_.empty() ? Tracking::SOURCE_IDLE : Tracking::SOURCE_SAFE_STOP;
+    } else if (!odom_) {
+      out = controller_->stop("no odometry yet: holding still");
+      source = Tracking::SOURCE_SAFE_STOP;
+    } else {
+      const OdometryPose here = odometry_pose(*odom_);
+      const nmpc::TerrainAngles angles = here.angles;  // the terrain under the rover, along the horizon too
+      out = controller_->step(here.pose, *reference_, (now() - start_).seconds(),
+                              [angles](const Eigen::Vector3d&) { return angles; });
+      source = out.source == nmpc::CommandSource::Solved     ? Tracking::SOURCE_SOLVED
+               : out.source == nmpc::CommandSource::Fallback ? Tracking::SOURCE_FALLBACK
+               : out.source == nmpc::CommandSource::Arrived  ? Tracking::SOURCE_ARRIVED
+                                                             : Tracking::SOURCE_SAFE_STOP;
+    }
+    geometry_msgs::msg::Twist twist;
+    twist.linear().x(out.v_body_m_s);
+    twist.angular().z(out.omega_body_rad_s);
+    cmd_publisher_->publish(twist);
+
+    rtgnav_msgs::msg::TrackingStatus status;
+    status.header().stamp(now().to_msg());
+    status.header().frame_id("map");
+    status.trajectory_id(reference_ ? trajectory_id_ : 0);
+    status.mode(mode_);
+    status.source(source);
+    status.warning(out.warning);
+    status.cross_track_error_m(out.cross_track_error_m);
+    status.speed_error_m_s(out.speed_error_m_s);
+    status.solve_time_s(out.solve_time_ms / 1000);
+    status.iterations(out.iterations);
+    status.solver_status(out.ipopt_status);
+    status.commanded_speed_m_s(out.v_body_m_s);
+    status.commanded_yaw_rate_rad_s(out.omega_body_rad_s);
+    status.power_bias_w(controller_->power_bias_w());
+    status_publisher_->publish(status);
+    if (!out.warning.empty() && out.warning != last_warning_) RTGNAV_WARN(get_logger(), "%s", out.warning.c_str());
+    last_warning_ = out.warning;
+  }
+
+  power::PowerConfig power_;
+  std::unique_ptr<nmpc::NmpcController> controller_;
+  uint8_t mode_ = Tracking::MODE_PAPER;
+  double stale_after_s_ = 1.0;
+  std::optional<nmpc::SplineReference> reference_;
+  Time start_;
+  uint32_t trajectory_id_ = 0;
+  std::string refusal_, last_warning_;
+  std::shared_ptr<const nav_msgs::msg::Odometry> odom_;
+  std::optional<power::MotionState> measured_state_;
+  std::shared_ptr<Publisher<geometry_msgs::msg::Twist>> cmd_publisher_;
+  std::shared_ptr<Publisher<rtgnav_msgs::msg::TrackingStatus>> status_publisher_;
+  std::shared_ptr<Subscription<rtgnav_msgs::msg::SplineTrajectory>> trajectory_subscription_;
+  std::shared_ptr<Subscription<nav_msgs::msg::Odometry>> odom_subscription_;
+  std::shared_ptr<Subscription<rtgnav_msgs::msg::PowerStatus>> power_subscription_;
+  std::shared_ptr<Timer> timer_;
+};
+
+}  // namespace rtgnav_nmpc
+
+RTGNAV_REGISTER_COMPONENT(rtgnav_nmpc::NmpcTrackerComponent)

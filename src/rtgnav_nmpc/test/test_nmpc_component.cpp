@@ -1,0 +1,116 @@
+// nmpc_tracker in isolation: fake /trajectory and /odom in; /cmd_vel and ~/status out.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geometry_msgs/msg/twist.hpp"
+#include "nav_msgs/msg/odometry.hpp"
+#include "rtgnav_msgs/msg/spline_trajectory.hpp"
+#include "rtgnav_msgs/msg/tracking_status.hpp"
+#include "rtgnav_planner/quintic_spline.hpp"
+#include "rtgnav_testing/component_fixture.hpp"
+
+using namespace std::chrono_literals;
+using rtgnav_testing::ComponentFixture;
+namespace Tracking = rtgnav_msgs::msg::TrackingStatus_Constants;
+
+namespace {
+
+// Rest to rest from (0, 0) to (5, 0) in 10 s, starting at `start`.
+rtgnav_msgs::msg::SplineTrajectory straight(rtgnav::Time start, uint32_t id) {
+  rtgnav::planner::BoundaryState<3> from, to;
+  to.position = {5.0, 0.0, 0.0};
+  const auto spline = rtgnav::planner::QuinticSpline<3>::minimum_jerk(from, to, {}, {10.0});
+  rtgnav_msgs::msg::SplineTrajectory message;
+  message.header().frame_id("map");
+  message.start_time(start.to_msg());
+  message.trajectory_id(id);
+  message.piece_durations_s({10.0});
+  message.piece_is_wait({false});
+  for (int k = 0; k < 6; ++k) {
+    message.coefficients_x().push_back(spline.coefficients(0)(k, 0));
+    message.coefficients_y().push_back(spline.coefficients(0)(k, 1));
+    message.coefficients_yaw().push_back(spline.coefficients(0)(k, 2));
+  }
+  return message;
+}
+
+nav_msgs::msg::Odometry at(double x, double y) {
+  nav_msgs::msg::Odometry odom;
+  odom.header().frame_id("map");
+  odom.pose().pose().position().x(x);
+  odom.pose().pose().position().y(y);
+  odom.pose().pose().orientation().w(1.0);
+  return odom;
+}
+
+TEST(NmpcTrackerComponent, HoldsStillWithoutATrajectoryThenTracksOneFromItsStart) {
+  ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent");
+  auto& cmd = fixture.record<geometry_msgs::msg::Twist>("/cmd_vel");
+  auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
+  fixture.advance(500ms);
+  ASSERT_TRUE(cmd.wait_for(5, 1s));
+  for (const auto& twist : cmd.all()) EXPECT_EQ(twist->linear().x(), 0.0) << "no trajectory: still";
+  EXPECT_EQ(status.last()->source(), Tracking::SOURCE_IDLE);
+
+  fixture.publish("/odom", at(0, 0), rtgnav::SensorDataQoS());
+  fixture.publish("/trajectory", straight(fixture.now(), 3), rtgnav::TransientLocalQoS(1));
+  const size_t before = cmd.count();
+  fixture.advance(1s);
+  ASSERT_TRUE(cmd.wait_for(before + 15, 1s));
+  // From rest, within the rate limit (0.5 m/s^2 at 20 Hz), and forward along the line.
+  double previous = 0;
+  for (size_t i = before; i < cmd.count(); ++i) {
+    const double v = cmd.all()[i]->linear().x();
+    EXPECT_LE(std::abs(v - previous), 0.5 * 0.05 + 1e-9) << "no jump at command " << i;
+    previous = v;
+  }
+  EXPECT_GT(previous, 0.01);
+  EXPECT_EQ(status.last()->source(), Tracking::SOURCE_SOLVED) << status.last()->warning();
+  EXPECT_EQ(status.last()->trajectory_id(), 3u);
+  EXPECT_EQ(status.last()->mode(), Tracking::MODE_PAPER);
+  EXPECT_GT(status.last()->iterations(), 0);
+}
+
+TEST(NmpcTrackerComponent, BadOdometryAndBadTrajectoriesStopTheRoverWithAWarning) {
+  ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent");
+  auto& cmd = fixture.record<geometry_msgs::msg::Twist>("/cmd_vel");
+  auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
+  fixture.publish("/odom", at(0, 0), rtgnav::SensorDataQoS());
+  fixture.publish("/trajectory", straight(fixture.now(), 1), rtgnav::TransientLocalQoS(1));
+  fixture.advance(1s);
+  ASSERT_TRUE(status.wait_until([](const auto& s) { return s.source() == Tracking::SOURCE_SOLVED; }, 1s));
+
+  fixture.publish("/odom", at(NAN, 0), rtgnav::SensorDataQoS());
+  fixture.advance(200ms);
+  ASSERT_TRUE(status.wait_until([](const auto& s) { return s.source() == Tracking::SOURCE_SAFE_STOP; }, 1s));
+  EXPECT_NE(status.last()->warning().find("odometry"), std::string::npos) << status.last()->warning();
+  EXPECT_EQ(cmd.last()->linear().x(), 0.0);
+
+  fixture.publish("/odom", at(0, 0), rtgnav::SensorDataQoS());
+  // Over before it arrived: refused.
+  fixture.publish("/trajectory", straight(fixture.now() - rtgnav::Duration::from_seconds(100), 2),
+                  rtgnav::TransientLocalQoS(1));
+  fixture.advance(200ms);
+  ASSERT_TRUE(status.wait_until([](const auto& s) { return s.warning().find("refused trajectory 2") != std::string::npos; }, 1s));
+  EXPECT_NE(status.last()->warning().find("ended"), std::string::npos) << status.last()->warning();
+  EXPECT_EQ(status.last()->source(), Tracking::SOURCE_SAFE_STOP);
+  EXPECT_EQ(cmd.last()->linear().x(), 0.0);
+
+  auto empty = straight(fixture.now(), 4);
+  empty.piece_durations_s().clear();
+  fixture.publish("/trajectory", empty, rtgnav::TransientLocalQoS(1));
+  fixture.advance(200ms);
+  ASSERT_TRUE(status.wait_until([](const auto& s) { return s.warning().find("refused trajectory 4") != std::string::npos; }, 1s));
+  EXPECT_NE(status.last()->warning().find("no pieces"), std::string::npos) << status.last()->warning();
+  EXPECT_EQ(cmd.last()->linear().x(), 0.0);
+
+  auto truncated = straight(fixture.now(), 5);
+  truncated.coefficients_y().pop_back();
+  fixture.publish("/trajectory", truncated, rtgnav::TransientLocalQoS(1));
+  fixture.advance(200ms);
+  ASSERT_TRUE(status.wait_until([](const auto& s) { return s.warning().find("refused trajectory 5") != std::string::npos; }, 1s));
+  EXPECT_NE(status.last()->warning().find("coefficients"), std::string::npos) << status.last()->warning();
+}
+
+}  // namespace
