@@ -10,14 +10,16 @@ find_package(rtgnav_sim REQUIRED)
 find_package(rtgnav_terrain REQUIRED)
 find_package(rtgnav_planner REQUIRED)
 find_package(rtgnav_power REQUIRED)
+find_package(rtgnav_nmpc REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
-add_executable(rtgnav src/main.cpp src/bench_perception.cpp src/bench_planner.cpp src/plan_command.cpp
+add_executable(rtgnav src/main.cpp src/bench_perception.cpp src/bench_planner.cpp src/bench_nmpc.cpp src/plan_command.cpp
   src/planner_map.cpp
   src/scenario_world.cpp)
 target_link_libraries(rtgnav PRIVATE rtgnav_perception::rtgnav_perception rtgnav_sim::rtgnav_sim
-  rtgnav_terrain::rtgnav_terrain rtgnav_planner::rtgnav_planner rtgnav_power::rtgnav_power CLI11::CLI11 yaml-cpp)
+  rtgnav_terrain::rtgnav_terrain rtgnav_planner::rtgnav_planner rtgnav_power::rtgnav_power rtgnav_nmpc::rtgnav_nmpc
+  CLI11::CLI11 yaml-cpp)
 install(TARGETS rtgnav DESTINATION bin)
 install(FILES package.xml DESTINATION share/${PROJECT_NAME})
 
@@ -27,6 +29,9 @@ if(BUILD_TESTING)
   add_test(NAME rtgnav_bench_perception_json COMMAND rtgnav bench perception --json --scans 1)
   set_tests_properties(rtgnav_bench_perception_json PROPERTIES
     PASS_REGULAR_EXPRESSION "\"insert_0.2m_median_ms\": [0-9.]+" TIMEOUT 120)
+  add_test(NAME rtgnav_bench_nmpc_json COMMAND rtgnav bench nmpc --json)
+  set_tests_properties(rtgnav_bench_nmpc_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"np20_median_ms\": [0-9.]+.*\"np40_p99_ms\": [0-9.]+" TIMEOUT 300)
   add_test(NAME rtgnav_unknown_command COMMAND rtgnav frobnicate)
   set_tests_properties(rtgnav_unknown_command PROPERTIES WILL_FAIL TRUE)
   # rtgnav plan on the short scenario: JSON for the three modes.

@@ -13,6 +13,7 @@
   <depend>rtgnav_terrain</depend>
   <depend>rtgnav_planner</depend>
   <depend>rtgnav_power</depend>
+  <depend>rtgnav_nmpc</depend>
   <depend>libcli11-dev</depend>
   <depend>libyaml-cpp-dev</depend>
 

@@ -33,6 +33,7 @@ struct NmpcController::Solver {
   Ipopt::SmartPtr<NmpcProblem> problem;
   // The last good solution (primal, bound and constraint multipliers).
   Eigen::VectorXd x, z_lower, z_upper, lambda;
+  bool optimised_once = false;
 };
 
 NmpcController::NmpcController(const ControllerConfig& config, const power::PowerConfig& power)
@@ -44,8 +45,14 @@ NmpcController::NmpcController(const ControllerConfig& config, const power::Powe
   options->SetStringValue("sb", "yes");
   options->SetNumericValue("tol", config.tolerance);
   options->SetNumericValue("acceptable_tol", 1e-4);
+  // Measured with `rtgnav bench nmpc` (README): the adaptive barrier update halves the
+  // iterations of warm-started solves; MUMPS's scaling and its default ordering cost more
+  // than they save on a KKT system of ~150 rows.
+  options->SetStringValue("mu_strategy", "adaptive");
+  options->SetIntegerValue("mumps_scaling", 0);
+  options->SetIntegerValue("mumps_pivot_order", 0);
+  options->SetIntegerValue("mumps_permuting_scaling", 0);
   options->SetIntegerValue("max_iter", config.max_iterations);
-  options->SetNumericValue("max_cpu_time", config.deadline_s);
   // Warm starts: start near the previous optimum, multipliers included, with little push
   // into the interior and a small barrier parameter.
   options->SetNumericValue("warm_start_bound_push", 1e-6);
@@ -188,7 +195,14 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
   solver_->app->Options()->SetNumericValue("mu_init", warm ? 1e-4 : 0.1);
 
   const auto started = std::chrono::steady_clock::now();
-  const Ipopt::ApplicationReturnStatus status = solver_->app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(solver_->problem)));
+  problem.set_deadline(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                     std::chrono::duration<double>(config_.deadline_s)));
+  // The structure never changes: after the first solve Ipopt re-optimises the same TNLP,
+  // keeping its adapter and the linear solver's symbolic analysis.
+  const Ipopt::SmartPtr<Ipopt::TNLP> nlp(GetRawPtr(solver_->problem));
+  const Ipopt::ApplicationReturnStatus status =
+      solver_->optimised_once ? solver_->app->ReOptimizeTNLP(nlp) : solver_->app->OptimizeTNLP(nlp);
+  solver_->optimised_once = true;
   out.solve_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   out.ipopt_status = int(status);
   if (Ipopt::IsValid(solver_->app->Statistics())) out.iterations = solver_->app->Statistics()->IterationCount();

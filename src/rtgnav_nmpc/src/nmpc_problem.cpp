@@ -115,8 +115,10 @@ bool NmpcProblem::get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_
   nnz_jac_g = 0;
   visit_jacobian(x.data(), [&](int, int, double) { ++nnz_jac_g; });
   hessian_slots_.clear();
+  hessian_slot_of_visit_.clear();
   visit_hessian(x.data(), 1.0, Eigen::VectorXd::Ones(m).eval().data(), [&](int row, int col, double) {
-    hessian_slots_.emplace(std::make_pair(row, col), int(hessian_slots_.size()));
+    const auto slot = hessian_slots_.emplace(std::make_pair(row, col), int(hessian_slots_.size())).first->second;
+    hessian_slot_of_visit_.push_back(slot);  // the visit order does not depend on x
   });
   nnz_h_lag = Index(hessian_slots_.size());
   style = C_STYLE;
@@ -346,16 +348,18 @@ bool NmpcProblem::eval_h(Index, const Number* x, bool, Number obj_factor, Index,
     return Index(hessian_slots_.size()) == nele_hess;
   }
   std::fill(values, values + nele_hess, 0.0);
-  bool known = true;
-  visit_hessian(x, obj_factor, lambda, [&](int row, int col, double value) {
-    const auto slot = hessian_slots_.find({row, col});
-    if (slot == hessian_slots_.end()) {
-      known = false;
-      return;
-    }
-    values[slot->second] += value;
+  size_t visit = 0;
+  visit_hessian(x, obj_factor, lambda, [&](int, int, double value) {
+    if (visit < hessian_slot_of_visit_.size()) values[hessian_slot_of_visit_[visit]] += value;
+    ++visit;
   });
-  return known;
+  return visit == hessian_slot_of_visit_.size();
+}
+
+bool NmpcProblem::intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number,
+                                        Number, Number, Index, const Ipopt::IpoptData*,
+                                        Ipopt::IpoptCalculatedQuantities*) {
+  return std::chrono::steady_clock::now() < deadline_;
 }
 
 void NmpcProblem::finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number* z_L,

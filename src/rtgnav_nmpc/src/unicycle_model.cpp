@@ -11,12 +11,14 @@ Chord chord(double theta) {
     // w = sum_n (i theta)^n / (n+1)!; 18 terms leave < 1e-16 for |theta| < 0.5.
     std::complex<double> i_power = 1.0;  // i^n
     double factorial = 1.0;              // (n+1)!
+    double power[20] = {1.0};            // theta^n (std::pow here was the NMPC's top cost)
+    for (int n = 1; n < 20; ++n) power[n] = power[n - 1] * theta;
     for (int n = 0; n < 18; ++n) {
       factorial *= double(n + 1);
       const std::complex<double> a = i_power / factorial;  // coefficient of theta^n
-      c.w += a * std::pow(theta, n);
-      if (n >= 1) c.dw += a * double(n) * std::pow(theta, n - 1);
-      if (n >= 2) c.ddw += a * double(n * (n - 1)) * std::pow(theta, n - 2);
+      c.w += a * power[n];
+      if (n >= 1) c.dw += a * double(n) * power[n - 1];
+      if (n >= 2) c.ddw += a * double(n * (n - 1)) * power[n - 2];
       i_power *= 1i;
     }
     return c;

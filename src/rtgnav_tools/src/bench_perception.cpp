@@ -13,6 +13,7 @@
 #include "rtgnav_sim/lidar.hpp"
 #include "rtgnav_terrain/lunar_terrain.hpp"
 #include "rtgnav_terrain/surface_pose.hpp"
+#include "statistics.hpp"
 
 namespace rtgnav_tools {
 namespace {
@@ -23,12 +24,10 @@ struct Stats {
   double median_ms, p99_ms, mean_ms;
 };
 
-Stats stats_of(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
+Stats stats_of(const std::vector<double>& values) {
   double sum = 0;
   for (double v : values) sum += v;
-  return {values[values.size() / 2], values[std::min(values.size() - 1, size_t(0.99 * double(values.size())))],
-          sum / double(values.size())};
+  return {percentile(values, 0.5), percentile(values, 0.99), sum / double(values.size())};
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "rtgnav_planner/planner.hpp"
 #include "rtgnav_terrain/lunar_terrain.hpp"
 #include "planner_map.hpp"
+#include "statistics.hpp"
 
 namespace rtgnav_tools {
 
@@ -49,10 +50,8 @@ int bench_planner(bool json, int trials, const std::string& solver) {
     }
     if (!json) std::fprintf(stderr, "\n");
   }
-  auto percentile = [](std::vector<double> values, double q) {
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    return values[std::min(values.size() - 1, size_t(q * double(values.size() - 1) + 0.5))];
+  auto percentile = [](const std::vector<double>& values, double q) {
+    return values.empty() ? 0.0 : rtgnav_tools::percentile(values, q);  // a length with no plan: 0
   };
   if (json) {
     std::printf("{\"trials\": %d", trials);

@@ -2,8 +2,10 @@
 //   rtgnav plan SCENARIO.yaml [--planner energy|baseline|speedcap|all] [--solver lbfgs|ipopt] [--json] [--export FILE.csv]
 //   rtgnav bench perception [--json] [--scans N]
 //   rtgnav bench planner [--json] [--trials N] [--solver lbfgs|ipopt]
+//   rtgnav bench nmpc [--json]
 #include <CLI/CLI.hpp>
 
+#include "bench_nmpc.hpp"
 #include "bench_perception.hpp"
 #include "bench_planner.hpp"
 #include "plan_command.hpp"
@@ -37,7 +39,11 @@ int main(int argc, char** argv) {
   std::string solver = "lbfgs";
   planner->add_option("--solver", solver, "the back end's minimiser: lbfgs | ipopt")->check(CLI::IsMember({"lbfgs", "ipopt"}));
 
+  auto* nmpc = bench->add_subcommand("nmpc", "NMPC solve times over a long closed loop (N_p = 20 and 40)");
+  nmpc->add_flag("--json", json, "one JSON object");
+
   CLI11_PARSE(app, argc, argv);
+  if (*nmpc) return rtgnav_tools::bench_nmpc(json);
   if (*planner) return rtgnav_tools::bench_planner(json, trials, solver);
   if (*plan_cmd) return rtgnav_tools::plan_command(plan);
   if (*perception) {

@@ -29,11 +29,11 @@ TerrainAnglesAt angles_on(const terrain::SurfaceMapper& mapper);  // the mapper 
 
 struct ControllerConfig {
   NmpcConfig nmpc;
-  double deadline_s = 0.025;       // half a 20 Hz cycle: Ipopt's max_cpu_time and the wall-time check
+  double deadline_s = 0.025;       // half a 20 Hz cycle: Ipopt stops at the first iteration past it
   int max_failures = 3;            // fallbacks in a row before the safe stop
   double goal_tolerance_m = 0.05;  // past the reference's end and this close: stopped at the goal
   double end_grace_s = 20.0;       // past the end by more, not at the goal: a stale trajectory (stop)
-  double tolerance = 1e-6;         // Ipopt tol
+  double tolerance = 1e-5;         // Ipopt tol (1e-6 doubles the iterations, same tracking)
   int max_iterations = 100;
   double power_bias_filter = 0.3;  // weight of a new measured-minus-model sample in the bias
 };

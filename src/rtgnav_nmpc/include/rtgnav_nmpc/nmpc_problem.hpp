@@ -17,6 +17,7 @@
 #include <IpTNLP.hpp>
 
 #include <Eigen/Core>
+#include <chrono>
 #include <map>
 #include <vector>
 
@@ -67,6 +68,9 @@ class NmpcProblem : public Ipopt::TNLP {
   // Starting point for the next solve: primal x, bound multipliers, constraint multipliers.
   void set_start(const Eigen::VectorXd& x, const Eigen::VectorXd& z_lower, const Eigen::VectorXd& z_upper,
                  const Eigen::VectorXd& lambda);
+  // Ipopt stops (User_Requested_Stop) at the first iteration past this wall-clock time.
+  // (Its own max_cpu_time counts from the first solve when re-optimising in 3.11.)
+  void set_deadline(std::chrono::steady_clock::time_point deadline) { deadline_ = deadline; }
   const Eigen::VectorXd& solution() const { return solution_; }
   const Eigen::VectorXd& solution_z_lower() const { return z_lower_; }
   const Eigen::VectorXd& solution_z_upper() const { return z_upper_; }
@@ -93,6 +97,10 @@ class NmpcProblem : public Ipopt::TNLP {
                   Number* values) override;
   bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index m, const Number* lambda, bool new_lambda,
               Index nele_hess, Index* rows, Index* cols, Number* values) override;
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number obj_value, Number inf_pr, Number inf_du,
+                             Number mu, Number d_norm, Number regularization_size, Number alpha_du, Number alpha_pr,
+                             Index ls_trials, const Ipopt::IpoptData* ip_data,
+                             Ipopt::IpoptCalculatedQuantities* ip_cq) override;
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number* z_L, const Number* z_U,
                          Index m, const Number* g, const Number* lambda, Number obj_value,
                          const Ipopt::IpoptData* ip_data, Ipopt::IpoptCalculatedQuantities* ip_cq) override;
@@ -113,7 +121,9 @@ class NmpcProblem : public Ipopt::TNLP {
   Eigen::VectorXd start_x_, start_z_lower_, start_z_upper_, start_lambda_;
   Eigen::VectorXd solution_, z_lower_, z_upper_, lambda_;
   Ipopt::SolverReturn status_ = Ipopt::UNASSIGNED;
+  std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
   std::map<std::pair<int, int>, int> hessian_slots_;  // (row, col) -> index into values
+  std::vector<int> hessian_slot_of_visit_;            // visit_hessian's n-th contribution -> its slot
 };
 
 }  // namespace rtgnav::nmpc

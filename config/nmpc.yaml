@@ -1,0 +1,13 @@
+# nmpc_tracker parameters (ROS 2 parameter file), for the paper's rover:
+#   install/rtgnav_nmpc/lib/rtgnav_nmpc/nmpc_tracker --ros-args --params-file config/nmpc.yaml
+nmpc_tracker:
+  ros__parameters:
+    mode: paper                   # paper (the paper's NMPC) | power_aware (P_cons <= cap over the horizon, measured bias)
+    power_config_file: ""         # a rover.yaml-style file: limits and the power model; empty: the paper's rover
+    control_rate_hz: 20.0         # /cmd_vel rate; also the NMPC's step dt = 1 / rate
+    prediction_horizon: 20        # N_p steps (1 s at 20 Hz)
+    control_horizon: 10           # N_c <= N_p; inputs held after N_c
+    deadline_s: 0.025             # a solve past this falls back to the last good solution
+    max_failures: 3               # fallbacks in a row before braking to a stop
+    power_margin_w: 1.0           # power_aware: the power rows aim this far under the cap
+    stale_trajectory_s: 1.0       # refuse a /trajectory that ended more than this before it arrived
