@@ -41,16 +41,36 @@ std::vector<Wait> waits_of(const planner::Plan& plan) {
   return waits;
 }
 
-TEST(PlannerModes, OnlyEnergyIsWithinTheCapAndFast) {
-  // Flat for 10 m, then a 10 deg climb: the cap binds on the climb only.
-  terrain::TerrainGrid map = terrain::TerrainGrid::covering({0, 0}, {40, 20}, 0.1);
+// A 20 m wide plain, length_m long, with a 10 deg climb along x from climb_from_m to
+// climb_to_m (level again after it).
+terrain::TerrainGrid climb(double length_m, double climb_from_m, double climb_to_m = 1e9) {
+  terrain::TerrainGrid map = terrain::TerrainGrid::covering({0, 0}, {length_m, 20}, 0.1);
   map.add_layer("traversability", 1.0f);
   const double slope = std::tan(10 * M_PI / 180);
   for (size_t row = 0; row < map.rows(); ++row) {
     for (size_t col = 0; col < map.cols(); ++col) {
-      map.height_at_node(col, row) = float(slope * std::max(0.0, map.node_position(col, row).x() - 15.0));
+      const double x = map.node_position(col, row).x();
+      map.height_at_node(col, row) = float(slope * std::clamp(x - climb_from_m, 0.0, climb_to_m - climb_from_m));
     }
   }
+  return map;
+}
+
+// The paper's rover on sources giving limit_w and a 0.5 Wh battery (20 % reserve) that may
+// add 60 W, starting at soc0.
+power::PowerConfig small_battery(double limit_w, double soc0) {
+  power::PowerConfig power;
+  power.sources.limit_w = limit_w;
+  power.battery.capacity_wh = 0.5;
+  power.battery.soc0 = soc0;
+  power.battery.reserve = 0.2;
+  power.battery.max_discharge_w = 60.0;
+  return power;
+}
+
+TEST(PlannerModes, OnlyEnergyIsWithinTheCapAndFast) {
+  // Flat for 10 m, then a 10 deg climb: the cap binds on the climb only.
+  const terrain::TerrainGrid map = climb(40, 15);
   const terrain::SurfaceMapper terrain(map);
   const power::PowerConfig power;
   planner::PlanRequest request;
@@ -89,21 +109,9 @@ TEST(PlannerModes, WaitsToRechargeWhenTheBatteryCannotCoverTheClimb) {
   // 0.5 Wh and starts at its 20 % reserve: the climb above 150 W must be paid for by
   // waiting. Driving the flat already takes ~160 W, so the charge falls from the start:
   // the wait is there.
-  terrain::TerrainGrid map = terrain::TerrainGrid::covering({0, 0}, {40, 20}, 0.1);
-  map.add_layer("traversability", 1.0f);
-  const double slope = std::tan(10 * M_PI / 180);
-  for (size_t row = 0; row < map.rows(); ++row) {
-    for (size_t col = 0; col < map.cols(); ++col) {
-      map.height_at_node(col, row) = float(slope * std::max(0.0, map.node_position(col, row).x() - 10.0));
-    }
-  }
+  const terrain::TerrainGrid map = climb(40, 10);
   const terrain::SurfaceMapper terrain(map);
-  power::PowerConfig power;
-  power.sources.limit_w = 150.0;
-  power.battery.capacity_wh = 0.5;
-  power.battery.soc0 = 0.21;
-  power.battery.reserve = 0.2;
-  power.battery.max_discharge_w = 60.0;
+  power::PowerConfig power = small_battery(150.0, 0.21);
   planner::PlanRequest request;
   request.start_pose = {4, 10, 0};
   request.goal_pose = {30, 10, 0};
@@ -145,22 +153,10 @@ TEST(PlannerModes, WaitsToRechargeWhenTheBatteryCannotCoverTheClimb) {
 // driving takes) and whose climb needs more: the battery starts full, so waiting at the
 // start cannot help — the plan must stop on the way, before the climb, and recharge there.
 TEST(PlannerModes, StopsToRechargeOnTheWayWhenTheBatteryStartsFull) {
-  terrain::TerrainGrid map = terrain::TerrainGrid::covering({0, 0}, {45, 20}, 0.1);
-  map.add_layer("traversability", 1.0f);
-  const double slope = std::tan(10 * M_PI / 180), climb_from_m = 24.0, climb_to_m = 30.0;
-  for (size_t row = 0; row < map.rows(); ++row) {
-    for (size_t col = 0; col < map.cols(); ++col) {
-      const double x = map.node_position(col, row).x();
-      map.height_at_node(col, row) = float(slope * std::clamp(x - climb_from_m, 0.0, climb_to_m - climb_from_m));
-    }
-  }
+  const double climb_from_m = 24.0;
+  const terrain::TerrainGrid map = climb(45, climb_from_m, 30.0);
   const terrain::SurfaceMapper terrain(map);
-  power::PowerConfig power;
-  power.sources.limit_w = 115.0;
-  power.battery.capacity_wh = 0.5;
-  power.battery.soc0 = 1.0;
-  power.battery.reserve = 0.2;
-  power.battery.max_discharge_w = 60.0;
+  const power::PowerConfig power = small_battery(115.0, 1.0);
   planner::PlanRequest request;
   request.start_pose = {4, 10, 0};
   request.goal_pose = {36, 10, 0};
