@@ -57,6 +57,8 @@ terrain::TerrainGrid ground(double slope_x, double size_m = 50) {
 struct ClosedLoop {
   double rms_lateral_m = 0, rms_speed_m_s = 0, peak_true_w = 0, peak_time_s = 0, max_bias_w = 0;
   int steps = 0, solved = 0, fallbacks = 0, stops = 0;
+  nmpc::CommandSource last_source = nmpc::CommandSource::SafeStop;
+  double last_speed_m_s = -1;
   double max_solve_ms = 0;
 };
 
@@ -87,6 +89,8 @@ ClosedLoop run(nmpc::NmpcController& controller, const nmpc::TrackingReference& 
     result.stops += out.source == nmpc::CommandSource::SafeStop;
     if (!out.warning.empty()) std::printf("t = %.2f s: %s\n", t, out.warning.c_str());
     result.max_solve_ms = std::max(result.max_solve_ms, out.solve_time_ms);
+    result.last_source = out.source;
+    result.last_speed_m_s = out.v_body_m_s;
     // Errors after the step, against the reference at the same time.
     const auto& after = rover.state();
     const nmpc::ReferencePoint r = reference.at(t + dt);
@@ -127,6 +131,8 @@ TEST(NmpcClosedLoop, TracksAFigureEight) {
   EXPECT_LT(loop.rms_speed_m_s, 0.03);
   EXPECT_EQ(loop.fallbacks, 0);
   EXPECT_EQ(loop.stops, 0);
+  EXPECT_EQ(loop.last_source, nmpc::CommandSource::Arrived) << "stopped at the goal";
+  EXPECT_EQ(loop.last_speed_m_s, 0.0);
 }
 
 TEST(NmpcClosedLoop, TracksACurvedClimbFromThePlanner) {
