@@ -11,20 +11,35 @@ find_package(rtgnav_terrain REQUIRED)
 find_package(rtgnav_planner REQUIRED)
 find_package(rtgnav_power REQUIRED)
 find_package(rtgnav_nmpc REQUIRED)
+find_package(rtgnav_core REQUIRED)
+find_package(rtgnav_msgs REQUIRED)
+find_package(geometry_msgs REQUIRED)
+find_package(nav_msgs REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
-add_executable(rtgnav src/main.cpp src/bench_perception.cpp src/bench_planner.cpp src/bench_nmpc.cpp src/plan_command.cpp
-  src/planner_map.cpp
-  src/scenario_world.cpp)
-target_link_libraries(rtgnav PRIVATE rtgnav_perception::rtgnav_perception rtgnav_sim::rtgnav_sim
+# The subcommands as a static library: the executable and the tests link the same code.
+add_library(rtgnav_tools_commands STATIC src/bench_perception.cpp src/bench_planner.cpp src/bench_nmpc.cpp
+  src/plan_command.cpp src/planner_map.cpp src/scenario_world.cpp src/mission_command.cpp src/mission_runner.cpp
+  src/mission_evaluator.cpp)
+target_include_directories(rtgnav_tools_commands PUBLIC src)
+target_link_libraries(rtgnav_tools_commands PUBLIC rtgnav_perception::rtgnav_perception rtgnav_sim::rtgnav_sim
   rtgnav_terrain::rtgnav_terrain rtgnav_planner::rtgnav_planner rtgnav_power::rtgnav_power rtgnav_nmpc::rtgnav_nmpc
-  CLI11::CLI11 yaml-cpp)
+  rtgnav_core::rtgnav_core rtgnav_msgs::rtgnav_msgs geometry_msgs::geometry_msgs nav_msgs::nav_msgs yaml-cpp)
+add_executable(rtgnav src/main.cpp)
+target_link_libraries(rtgnav PRIVATE rtgnav_tools_commands CLI11::CLI11)
 install(TARGETS rtgnav DESTINATION bin)
 install(FILES package.xml DESTINATION share/${PROJECT_NAME})
 
 include(CTest)
 if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(test_mission test/test_mission_evaluator.cpp test/test_mission_end_to_end.cpp)
+  target_link_libraries(test_mission PRIVATE rtgnav_tools_commands GTest::gtest_main)
+  target_compile_definitions(test_mission PRIVATE
+    RTGNAV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/scenarios")
+  gtest_discover_tests(test_mission DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "ROS_LOCALHOST_ONLY=1" TIMEOUT 600)
   # The command runs: a one-scan benchmark exits 0 and prints its JSON.
   add_test(NAME rtgnav_bench_perception_json COMMAND rtgnav bench perception --json --scans 1)
   set_tests_properties(rtgnav_bench_perception_json PROPERTIES

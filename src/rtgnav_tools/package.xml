@@ -14,8 +14,13 @@
   <depend>rtgnav_planner</depend>
   <depend>rtgnav_power</depend>
   <depend>rtgnav_nmpc</depend>
+  <depend>rtgnav_core</depend>
+  <depend>rtgnav_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
   <depend>libcli11-dev</depend>
   <depend>libyaml-cpp-dev</depend>
+  <test_depend>libgtest-dev</test_depend>
 
   <export>
     <build_type>cmake</build_type>

@@ -28,6 +28,11 @@ void RoverKinematics::command(double v_body_m_s, double omega_body_rad_s, double
   commanded_v_ = std::clamp(v_body_m_s, -limits_.v_max_m_s, limits_.v_max_m_s);
   commanded_omega_ = std::clamp(omega_body_rad_s, -limits_.omega_max_rad_s, limits_.omega_max_rad_s);
   last_command_time_s_ = time_s;
+  auto slew = [&](double change, double limit) {
+    return limits_.command_ramp_s > 0 ? std::clamp(std::abs(change) / limits_.command_ramp_s, 0.01 * limit, limit) : limit;
+  };
+  slew_v_ = slew(commanded_v_ - state_.v_body_m_s, limits_.a_max_m_s2);
+  slew_omega_ = slew(commanded_omega_ - state_.omega_body_rad_s, limits_.omegadot_max_rad_s2);
 }
 
 void RoverKinematics::step_to(double time_s) {
@@ -36,8 +41,8 @@ void RoverKinematics::step_to(double time_s) {
   const bool stale = time_s - last_command_time_s_ > limits_.command_timeout_s;
   const double target_v = stale ? 0.0 : commanded_v_, target_omega = stale ? 0.0 : commanded_omega_;
   const double v0 = state_.v_body_m_s, omega0 = state_.omega_body_rad_s;
-  state_.v_body_m_s = rate_limited(v0, target_v, limits_.a_max_m_s2, dt);
-  state_.omega_body_rad_s = rate_limited(omega0, target_omega, limits_.omegadot_max_rad_s2, dt);
+  state_.v_body_m_s = rate_limited(v0, target_v, stale ? limits_.a_max_m_s2 : slew_v_, dt);  // deadman: brake hard
+  state_.omega_body_rad_s = rate_limited(omega0, target_omega, stale ? limits_.omegadot_max_rad_s2 : slew_omega_, dt);
 
   // Projected motion over the step: the mean wheel speeds (exact for a constant rate of
   // change on a straight line), mapped through the surface under the rover at its start.

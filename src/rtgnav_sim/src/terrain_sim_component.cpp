@@ -91,7 +91,9 @@ class TerrainSimComponent : public Node {
         "/cmd_vel", QoS(10), [this](const geometry_msgs::msg::Twist& twist) {
           rover_->command(twist.linear().x(), twist.angular().z(), seconds_since_start());
         });
-    const double rate_hz = param<double>("sim.rate_hz", 50.0);
+    // 100 Hz: five steps per 20 Hz /cmd_vel, so each command's ramp spans whole steps (at 50 Hz
+    // the 2.5-step period aliased into 15-30 W swings of the measured power).
+    const double rate_hz = param<double>("sim.rate_hz", 100.0);
     step_timer_ = create_timer(Duration::from_seconds(1.0 / rate_hz), [this] { step(); });
     if (lidar.rate_hz > 0) lidar_timer_ = create_timer(Duration::from_seconds(1.0 / lidar.rate_hz), [this] { scan(); });
     if (param<bool>("sim.publish_clock", false)) start_clock();

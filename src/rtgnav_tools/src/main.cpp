@@ -1,11 +1,13 @@
 // rtgnav: the project's command, one executable with subcommands (CLI11).
 //   rtgnav plan SCENARIO.yaml [--planner energy|baseline|speedcap|all] [--solver lbfgs|ipopt] [--json] [--export FILE.csv]
+//   rtgnav mission SCENARIO.yaml [--planner energy|baseline|speedcap|all] [--out DIR] [--json] [--real-time-factor F] [--dds]
 //   rtgnav bench perception [--json] [--scans N]
 //   rtgnav bench planner [--json] [--trials N] [--solver lbfgs|ipopt]
 //   rtgnav bench nmpc [--json]
 #include <CLI/CLI.hpp>
 
 #include "bench_nmpc.hpp"
+#include "mission_command.hpp"
 #include "bench_perception.hpp"
 #include "bench_planner.hpp"
 #include "plan_command.hpp"
@@ -23,6 +25,17 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"lbfgs", "ipopt"}));
   plan_cmd->add_flag("--json", plan.json, "one JSON array of results");
   plan_cmd->add_option("--export", plan.export_csv, "write the (first) plan's 100 Hz samples as CSV");
+
+  rtgnav_tools::MissionCommandOptions mission;
+  auto* mission_cmd = app.add_subcommand("mission", "run the composed loop on a scenario and report the paper's metrics");
+  mission_cmd->add_option("scenario", mission.scenario, "scenario file (config/scenarios/*.yaml)")->required()->check(CLI::ExistingFile);
+  mission_cmd->add_option("--planner", mission.planner, "energy | baseline | speedcap | all")
+      ->check(CLI::IsMember({"energy", "baseline", "speedcap", "all"}));
+  mission_cmd->add_option("--out", mission.out_dir, "write metrics.json and <planner>.csv time series here");
+  mission_cmd->add_flag("--json", mission.json, "the metrics as JSON (a list for --planner all)");
+  mission_cmd->add_option("--real-time-factor", mission.real_time_factor, "0: as fast as possible (default); 1: real time")
+      ->check(CLI::NonNegativeNumber);
+  mission_cmd->add_flag("--dds", mission.dds, "also on DDS (localhost) so ROS 2 tools can watch");
 
   auto* bench = app.add_subcommand("bench", "benchmarks");
   bench->require_subcommand(1);
@@ -44,6 +57,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   if (*nmpc) return rtgnav_tools::bench_nmpc(json);
+  if (*mission_cmd) return rtgnav_tools::mission_command(mission);
   if (*planner) return rtgnav_tools::bench_planner(json, trials, solver);
   if (*plan_cmd) return rtgnav_tools::plan_command(plan);
   if (*perception) {

@@ -110,6 +110,22 @@ ScenarioWorld load_scenario_world(const std::string& path) {
                read.number(pose, "y_m", std::string("mission.") + node_name + ".y_m", target->y()),
                read.number(pose, "yaw_rad", std::string("mission.") + node_name + ".yaw_rad", target->z())};
   }
+  world.timeout_s = read.number(m, "timeout_s", "mission.timeout_s", world.timeout_s);
+  world.goal_tolerance_m = read.number(m, "goal_tolerance_m", "mission.goal_tolerance_m", world.goal_tolerance_m);
+  if (m && m["prior_map_resolution_m"] && m["prior_map_resolution_m"].IsNull()) {
+    world.prior_map_resolution_m = 0.0;
+  } else {
+    world.prior_map_resolution_m =
+        read.number(m, "prior_map_resolution_m", "mission.prior_map_resolution_m", world.prior_map_resolution_m);
+  }
+  const YAML::Node nmpc = root["nmpc"];
+  if (nmpc && nmpc["power_aware"]) {
+    try {
+      world.power_aware_tracking = nmpc["power_aware"].as<bool>();
+    } catch (const YAML::Exception&) {
+      read.fail(nmpc["power_aware"], "nmpc.power_aware", "must be true or false");
+    }
+  }
   p.keep_clear = {{world.start.head<2>(), 3.0}, {world.goal.head<2>(), 3.0}};
   const YAML::Node heightmap = t ? t["heightmap"] : YAML::Node();
   try {

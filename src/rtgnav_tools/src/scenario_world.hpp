@@ -18,6 +18,10 @@ struct ScenarioWorld {
   rtgnav::power::PowerConfig power;
   Eigen::Vector3d start{5, 5, 0};   // x, y, yaw
   Eigen::Vector3d goal{50, 45, 0};
+  double timeout_s = 900.0;             // mission.timeout_s
+  double goal_tolerance_m = 0.3;        // mission.goal_tolerance_m
+  double prior_map_resolution_m = 1.0;  // mission.prior_map_resolution_m; 0 (null): no prior map
+  bool power_aware_tracking = true;     // nmpc.power_aware
 };
 
 // Throws std::runtime_error naming the file, line and key at fault.

@@ -22,6 +22,11 @@ struct KinematicsLimits {
   double a_max_m_s2 = 0.5;           // rate limit of v_B
   double omegadot_max_rad_s2 = 1.0;  // rate limit of omega_B
   double command_timeout_s = 0.5;    // deadman
+  // A new command is reached at a constant rate over this time (the motor controller's
+  // slew), within a_max and omegadot_max: commands at 20 Hz give a steady acceleration
+  // instead of a jump at the rate limit on one integration step and none after it (which
+  // drew m a_max v for one step: 30-60 W spikes in the measured power). 0: at once.
+  double command_ramp_s = 0.05;
   double slip_per_radian = 0.0;      // slip ratio = slip_per_radian * max(phi, 0) (climbing), capped at 0.9
   double drift_per_radian = 0.0;     // sideways slide downhill on a cross slope: speed * this * roll
 };
@@ -60,6 +65,7 @@ class RoverKinematics {
   double time_s_ = 0;
   double last_command_time_s_ = -1e9;
   double commanded_v_ = 0, commanded_omega_ = 0;
+  double slew_v_ = 0, slew_omega_ = 0;  // rates towards the command [m/s^2, rad/s^2]
 };
 
 }  // namespace rtgnav::sim

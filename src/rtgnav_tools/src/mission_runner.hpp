@@ -1,0 +1,30 @@
+// A mission: the component graph composed in one process — terrain_sim, terrain_perception,
+// planner, nmpc_tracker, power_budget, each loaded by class name with its parameters from
+// the scenario — on the discrete-event executor (deterministic, as fast as the CPU
+// allows). It sends the scenario's goal on /goal_pose and runs until the rover stops
+// within the goal tolerance, the timeout passes, or it makes no progress for stuck_after_s;
+// a `mission` node records what the evaluator needs.
+#pragma once
+
+#include <string>
+
+#include "mission_log.hpp"
+#include "rtgnav_planner/planner.hpp"
+#include "scenario_world.hpp"
+
+namespace rtgnav_tools {
+
+struct MissionOptions {
+  bool progress = false;          // a live line on stderr (for a terminal)
+  double stuck_after_s = 60.0;    // no 0.5 m of progress towards the goal for this long: stuck
+  double real_time_factor = 0.0;  // 0: as fast as possible; 1: real time
+  bool enable_dds = false;        // true: also on DDS (localhost), for ROS 2 tools to watch
+  std::string work_dir = "/tmp";  // where the coarse prior DEM is written for perception
+};
+
+// Throws std::runtime_error (a component that fails to load or to configure, a prior map
+// that cannot be written) before the simulation starts.
+MissionLog run_mission(const std::string& scenario_path, const ScenarioWorld& world, rtgnav::planner::PlannerMode mode,
+                       const MissionOptions& options);
+
+}  // namespace rtgnav_tools

@@ -1,0 +1,84 @@
+// The composed mission on a small scenario (20 m over a hill that makes the 200 W cap bind):
+// goal reached, the energy planner's rover within the cap, the baseline's plan over it,
+// tight tracking, deterministic; and bad scenarios refused before anything runs.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "mission_command.hpp"
+#include "mission_evaluator.hpp"
+#include "mission_runner.hpp"
+#include "planner_map.hpp"
+
+using namespace rtgnav;
+using namespace rtgnav_tools;
+
+namespace {
+
+const std::string kScenario = std::string(RTGNAV_SCENARIO_DIR) + "/mission_small.yaml";
+
+MissionMetrics run(planner::PlannerMode mode) {
+  const ScenarioWorld world = load_scenario_world(kScenario);
+  const MissionLog log = run_mission(kScenario, world, mode, {});
+  const terrain::SurfaceMapper truth(world.terrain.grid, rover_footprint(world.power.rover));
+  MissionMetrics metrics = evaluate_mission(log, truth, world.power);
+  metrics.planner = planner::to_string(mode);
+  std::printf("%s: %s\n", planner::to_string(mode), to_json(metrics).c_str());
+  return metrics;
+}
+
+TEST(MissionEndToEnd, EnergyPlannerReachesTheGoalWithinTheCapAndTheBaselineDoesNot) {
+  const MissionMetrics energy = run(planner::PlannerMode::Energy);
+  EXPECT_TRUE(energy.reached_goal) << energy.ending;
+  EXPECT_LE(energy.p_pmax_w, energy.power_limit_w);
+  EXPECT_LE(energy.p_tmax_w, energy.power_limit_w) << "the rover itself stays within the cap";
+  EXPECT_DOUBLE_EQ(energy.violation_s, 0.0);
+  EXPECT_LT(energy.e_y_rms_m, 0.05);
+  EXPECT_LT(energy.e_vx_rms_m_s, 0.05);
+
+  const MissionMetrics baseline = run(planner::PlannerMode::Baseline);
+  EXPECT_TRUE(baseline.reached_goal) << baseline.ending;
+  EXPECT_GT(baseline.p_pmax_w, 1.1 * baseline.power_limit_w) << "no power term: plans over the cap";
+
+  // Deterministic: the same run again gives the same metrics (all but the wall-clock ones).
+  const MissionMetrics again = run(planner::PlannerMode::Energy);
+  EXPECT_EQ(again.reached_goal, energy.reached_goal);
+  EXPECT_EQ(again.p_pmax_w, energy.p_pmax_w);
+  EXPECT_EQ(again.p_tmax_w, energy.p_tmax_w);
+  EXPECT_EQ(again.e_y_rms_m, energy.e_y_rms_m);
+  EXPECT_EQ(again.e_vx_rms_m_s, energy.e_vx_rms_m_s);
+  EXPECT_EQ(again.duration_s, energy.duration_s);
+  EXPECT_EQ(again.energy_wh, energy.energy_wh);
+  EXPECT_EQ(again.replans, energy.replans);
+  EXPECT_EQ(again.sim_time_s, energy.sim_time_s);
+}
+
+// A scenario variant in a temporary file.
+std::string variant(const std::string& name, const std::string& from, const std::string& to) {
+  std::ifstream in(kScenario);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  const std::string path = testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(MissionEndToEnd, BadScenariosAreRefusedBeforeTheSimulationStarts) {
+  MissionCommandOptions options;
+  options.json = true;
+  testing::internal::CaptureStderr();
+  options.scenario = variant("unknown_key.yaml", "  timeout_s: 120.0", "  timeout_s: 120.0\n  time_limit_s: 5.0");
+  EXPECT_EQ(mission_command(options), 1);
+  options.scenario = testing::TempDir() + "does_not_exist.yaml";
+  EXPECT_EQ(mission_command(options), 1);
+  options.scenario = variant("goal_off_map.yaml", "goal: {x_m: 24.0", "goal: {x_m: 240.0");
+  EXPECT_EQ(mission_command(options), 1);
+  const std::string errors = testing::internal::GetCapturedStderr();
+  EXPECT_NE(errors.find("time_limit_s"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("cannot read the scenario file"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("mission.goal"), std::string::npos) << errors;
+}
+
+}  // namespace
