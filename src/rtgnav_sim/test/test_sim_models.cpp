@@ -30,6 +30,7 @@ TEST(Kinematics, ConstantCommandOnFlatGroundTracesACircle) {
   sim::KinematicsLimits limits;
   limits.a_max_m_s2 = 100;  // no ramp: the circle from the first instant
   limits.omegadot_max_rad_s2 = 100;
+  limits.command_ramp_s = 0;
   sim::RoverKinematics rover(mapper, limits, 20.0, 15.0, 0.0);
   const double v = 0.5, omega = 0.25, radius = v / omega;  // 2 m
   const double dt = 0.02;
@@ -45,6 +46,25 @@ TEST(Kinematics, ConstantCommandOnFlatGroundTracesACircle) {
     ASSERT_NEAR((p - centre).norm(), radius, 1e-9) << "step " << i;
   }
   EXPECT_NEAR(rover.state().omega_projected_rad_s, omega, 1e-12);
+}
+
+// A new command is reached at a constant rate over command_ramp_s (within a_max), not in
+// one step at the rate limit.
+TEST(Kinematics, CommandsRampOverTheRampTime) {
+  const auto grid = grid_from([](double, double) { return 0.0; });
+  const terrain::SurfaceMapper mapper(grid);
+  sim::KinematicsLimits limits;  // a_max 0.5 m/s^2, ramp 0.05 s
+  sim::RoverKinematics rover(mapper, limits, 20.0, 15.0, 0.0);
+  rover.command(0.02, 0.0, 0.0);  // +0.02 m/s: 0.4 m/s^2 over 0.05 s
+  for (int step = 1; step <= 5; ++step) {
+    rover.step_to(0.01 * step);
+    EXPECT_NEAR(rover.state().v_body_m_s, 0.004 * step, 1e-12) << "step " << step;
+  }
+  rover.step_to(0.08);
+  EXPECT_NEAR(rover.state().v_body_m_s, 0.02, 1e-12) << "holds the command";
+  rover.command(0.52, 0.0, 0.08);  // +0.5 m/s: capped at a_max, 1 s
+  rover.step_to(0.58);
+  EXPECT_NEAR(rover.state().v_body_m_s, 0.27, 1e-12);
 }
 
 TEST(Kinematics, ClimbingAtBodySpeedMovesAtItsProjection) {
