@@ -7,7 +7,8 @@
 namespace rtgnav::sim {
 
 Lidar::Lidar(const terrain::TerrainGrid& grid, const LidarParameters& parameters)
-    : grid_(grid), parameters_(parameters) {
+    : grid_(grid), elevation_(grid.elevation()), lower_m_(grid.origin_m()), upper_m_(grid.origin_m() + grid.size_m()),
+      parameters_(parameters) {
   if (parameters.channels < 1 || parameters.horizontal_samples < 1 || !(parameters.range_m > 0) ||
       parameters.vertical_fov_max_deg < parameters.vertical_fov_min_deg) {
     throw std::invalid_argument("lidar: channels and horizontal_samples must be >= 1, range_m > 0, "
@@ -39,7 +40,7 @@ Lidar::Lidar(const terrain::TerrainGrid& grid, const LidarParameters& parameters
 double Lidar::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const {
   auto clearance = [&](double s) {
     const Eigen::Vector3d p = origin + s * direction;
-    return p.z() - grid_.height(p.x(), p.y());
+    return p.z() - grid_.sample(elevation_, p.x(), p.y()).height_m;
   };
   const double horizontal = std::hypot(direction.x(), direction.y());
   // Clearance can shrink at most this fast per metre of ray.
@@ -51,7 +52,9 @@ double Lidar::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& directi
     const double step = closing_rate > 0 ? std::max(gap / closing_rate, min_step) : parameters_.range_m;
     double next = std::min(s + step, parameters_.range_m);
     const Eigen::Vector3d p = origin + next * direction;
-    if (!grid_.contains(p.x(), p.y())) return -1;  // left the map
+    if (p.x() < lower_m_.x() || p.y() < lower_m_.y() || p.x() > upper_m_.x() || p.y() > upper_m_.y()) {
+      return -1;  // left the map
+    }
     const double next_gap = clearance(next);
     if (next_gap <= 0) {
       // Bracketed between s (above) and next (below): bisect to the surface.

@@ -43,6 +43,8 @@ class Lidar {
 
  private:
   const terrain::TerrainGrid& grid_;
+  const terrain::Layer& elevation_;   // looked up once: a layer lookup is a string-keyed search (12 % of a mission)
+  Eigen::Vector2d lower_m_, upper_m_;  // the grid's extent
   LidarParameters parameters_;
   std::vector<Eigen::Vector3d> directions_;
   double max_slope_ = 0;  // steepest gradient of the heightfield, bounding the march step
