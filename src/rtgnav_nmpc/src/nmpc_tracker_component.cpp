@@ -17,6 +17,7 @@
 #include "rtgnav_msgs/msg/spline_trajectory.hpp"
 #include "rtgnav_msgs/msg/tracking_status.hpp"
 #include "rtgnav_nmpc/nmpc_controller.hpp"
+#include "rtgnav_planner/trajectory_message.hpp"
 #include "rtgnav_power/motion_power.hpp"
 
 namespace rtgnav_nmpc {
@@ -38,26 +39,6 @@ OdometryPose odometry_pose(const nav_msgs::msg::Odometry& odom) {
   out.angles.pitch_rad = std::asin(std::clamp(R(2, 0), -1.0, 1.0));                // body x above the horizontal
   out.angles.attitude_rad = std::acos(std::clamp(R(2, 2), -1.0, 1.0));             // body z from the vertical
   return out;
-}
-
-planner::QuinticSpline<3> spline_from(const rtgnav_msgs::msg::SplineTrajectory& message) {
-  const size_t pieces = message.piece_durations_s().size();
-  if (pieces == 0) throw std::invalid_argument("it has no pieces");
-  for (const auto* axis : {&message.coefficients_x(), &message.coefficients_y(), &message.coefficients_yaw()}) {
-    if (axis->size() != 6 * pieces) {
-      throw std::invalid_argument(std::to_string(pieces) + " pieces need " + std::to_string(6 * pieces) +
-                                  " coefficients per axis, got " + std::to_string(axis->size()));
-    }
-  }
-  std::vector<planner::QuinticSpline<3>::Coefficients> coefficients(pieces);
-  for (size_t i = 0; i < pieces; ++i) {
-    for (int k = 0; k < 6; ++k) {
-      coefficients[i](k, 0) = message.coefficients_x()[6 * i + size_t(k)];
-      coefficients[i](k, 1) = message.coefficients_y()[6 * i + size_t(k)];
-      coefficients[i](k, 2) = message.coefficients_yaw()[6 * i + size_t(k)];
-    }
-  }
-  return planner::QuinticSpline<3>::from_pieces(message.piece_durations_s(), coefficients);
 }
 
 class NmpcTrackerComponent : public Node {
@@ -108,7 +89,7 @@ class NmpcTrackerComponent : public Node {
  private:
   void take(const rtgnav_msgs::msg::SplineTrajectory& message) {
     try {
-      planner::QuinticSpline<3> spline = spline_from(message);
+      planner::QuinticSpline<3> spline = planner::spline_from_message(message);
       const Time start(message.start_time());
       const double ended_s = (now() - start).seconds() - spline.duration();
       if (ended_s > stale_after_s_) {

@@ -7,7 +7,7 @@
 #include "nav_msgs/msg/odometry.hpp"
 #include "rtgnav_msgs/msg/spline_trajectory.hpp"
 #include "rtgnav_msgs/msg/tracking_status.hpp"
-#include "rtgnav_planner/quintic_spline.hpp"
+#include "rtgnav_planner/trajectory_message.hpp"
 #include "rtgnav_testing/component_fixture.hpp"
 
 using namespace std::chrono_literals;
@@ -25,13 +25,7 @@ rtgnav_msgs::msg::SplineTrajectory straight(rtgnav::Time start, uint32_t id) {
   message.header().frame_id("map");
   message.start_time(start.to_msg());
   message.trajectory_id(id);
-  message.piece_durations_s({10.0});
-  message.piece_is_wait({false});
-  for (int k = 0; k < 6; ++k) {
-    message.coefficients_x().push_back(spline.coefficients(0)(k, 0));
-    message.coefficients_y().push_back(spline.coefficients(0)(k, 1));
-    message.coefficients_yaw().push_back(spline.coefficients(0)(k, 2));
-  }
+  rtgnav::planner::append_pieces(message, spline, {false});
   return message;
 }
 

@@ -21,6 +21,7 @@
 #include "rtgnav_msgs/msg/terrain_map.hpp"
 #include "rtgnav_planner/distance_field.hpp"
 #include "rtgnav_planner/planner.hpp"
+#include "rtgnav_planner/trajectory_message.hpp"
 
 namespace rtgnav_planner {
 
@@ -156,21 +157,6 @@ class PlannerComponent : public Node {
     return false;
   }
 
-  // The pieces of `trajectory` (lowest order first, six coefficients per piece).
-  static void append_pieces(rtgnav_msgs::msg::SplineTrajectory& message, const planner::QuinticSpline<3>& trajectory,
-                            const std::vector<bool>& piece_is_wait) {
-    for (size_t i = 0; i < trajectory.pieces(); ++i) {
-      message.piece_durations_s().push_back(trajectory.durations()[i]);
-      message.piece_is_wait().push_back(piece_is_wait[i]);
-      const auto& c = trajectory.coefficients(i);
-      for (int k = 0; k < 6; ++k) {
-        message.coefficients_x().push_back(c(k, 0));
-        message.coefficients_y().push_back(c(k, 1));
-        message.coefficients_yaw().push_back(c(k, 2));
-      }
-    }
-  }
-
   // A waiting trajectory at the current pose while power_budget holds the rover.
   void hold() {
     if (!odom_) return;
@@ -181,7 +167,7 @@ class PlannerComponent : public Node {
     message->start_time(now().to_msg());
     message->trajectory_id(++trajectory_id_);
     const Eigen::Vector3d here{pose.position().x(), pose.position().y(), yaw_of(pose.orientation())};
-    append_pieces(*message, planner::QuinticSpline<3>::at_rest(here, 3600.0), {true});  // until released
+    planner::append_pieces(*message, planner::QuinticSpline<3>::at_rest(here, 3600.0), {true});  // until released
     message->power_sample_period_s(power_sample_period_s_);
     message->planned_power_w().push_back(power_.rover.base_load.total_w());
     message->power_limit_w(power_.nominal_limit_w());
@@ -241,7 +227,7 @@ class PlannerComponent : public Node {
     message->planner_mode(plan.mode == planner::PlannerMode::Energy     ? rtgnav_msgs::msg::SplineTrajectory_Constants::MODE_ENERGY
                           : plan.mode == planner::PlannerMode::Baseline ? rtgnav_msgs::msg::SplineTrajectory_Constants::MODE_BASELINE
                                                                         : rtgnav_msgs::msg::SplineTrajectory_Constants::MODE_SPEEDCAP);
-    append_pieces(*message, plan.trajectory, plan.piece_is_wait);
+    planner::append_pieces(*message, plan.trajectory, plan.piece_is_wait);
     const auto dense = planner::evaluate_trajectory(plan.trajectory, mapper, power_, 1.0 / power_sample_period_s_);
     message->power_sample_period_s(power_sample_period_s_);
     for (const auto& sample : dense.samples) message->planned_power_w().push_back(sample.p_cons_w);

@@ -14,6 +14,7 @@
 #include "rtgnav_msgs/msg/power_sample.hpp"
 #include "rtgnav_msgs/msg/power_status.hpp"
 #include "rtgnav_msgs/msg/spline_trajectory.hpp"
+#include "rtgnav_planner/trajectory_message.hpp"
 #include "rtgnav_terrain/heightmap_io.hpp"
 
 namespace rtgnav_tools {
@@ -51,18 +52,6 @@ double yaw_and_pitch(const geometry_msgs::msg::Quaternion& q, double* pitch) {
   const Eigen::Matrix3d R = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
   *pitch = std::asin(std::clamp(R(2, 0), -1.0, 1.0));
   return std::atan2(R(1, 0), R(0, 0));
-}
-
-planner::QuinticSpline<3> spline_of(const rtgnav_msgs::msg::SplineTrajectory& message) {
-  std::vector<planner::QuinticSpline<3>::Coefficients> pieces(message.piece_durations_s().size());
-  for (size_t i = 0; i < pieces.size(); ++i) {
-    for (int k = 0; k < 6; ++k) {
-      pieces[i](k, 0) = message.coefficients_x().at(6 * i + size_t(k));
-      pieces[i](k, 1) = message.coefficients_y().at(6 * i + size_t(k));
-      pieces[i](k, 2) = message.coefficients_yaw().at(6 * i + size_t(k));
-    }
-  }
-  return planner::QuinticSpline<3>::from_pieces(message.piece_durations_s(), pieces);
 }
 
 }  // namespace
@@ -124,8 +113,12 @@ MissionLog run_mission(const std::string& scenario_path, const ScenarioWorld& wo
       });
   auto trajectory_sub = recorder->create_subscription<rtgnav_msgs::msg::SplineTrajectory>(
       "/trajectory", TransientLocalQoS(1), [&](const rtgnav_msgs::msg::SplineTrajectory& message) {
-        log.trajectories.push_back({recorder->now().seconds(), Time(message.start_time()).seconds(),
-                                    message.trajectory_id(), spline_of(message)});
+        try {
+          log.trajectories.push_back({recorder->now().seconds(), Time(message.start_time()).seconds(),
+                                      message.trajectory_id(), planner::spline_from_message(message)});
+        } catch (const std::invalid_argument&) {
+          // The tracker refuses it too (and says why): nothing is followed.
+        }
       });
   auto planner_sub = recorder->create_subscription<rtgnav_msgs::msg::PlannerStatus>(
       "/planner/status", TransientLocalQoS(1), [&](const rtgnav_msgs::msg::PlannerStatus& status) {
