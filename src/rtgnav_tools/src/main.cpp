@@ -1,6 +1,7 @@
 // rtgnav: the project's command, one executable with subcommands (CLI11).
 //   rtgnav plan SCENARIO.yaml [--planner energy|baseline|speedcap|all] [--solver lbfgs|ipopt] [--json] [--export FILE.csv]
 //   rtgnav mission SCENARIO.yaml [--planner energy|baseline|speedcap|all] [--out DIR] [--json] [--real-time-factor F] [--dds]
+//   rtgnav report DIR
 //   rtgnav bench perception [--json] [--scans N]
 //   rtgnav bench planner [--json] [--trials N] [--solver lbfgs|ipopt]
 //   rtgnav bench nmpc [--json]
@@ -8,6 +9,7 @@
 
 #include "bench_nmpc.hpp"
 #include "mission_command.hpp"
+#include "report_command.hpp"
 #include "bench_perception.hpp"
 #include "bench_planner.hpp"
 #include "plan_command.hpp"
@@ -37,6 +39,10 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   mission_cmd->add_flag("--dds", mission.dds, "also on DDS (localhost) so ROS 2 tools can watch");
 
+  std::string report_dir;
+  auto* report = app.add_subcommand("report", "re-draw the plots of a `rtgnav mission --out DIR` directory");
+  report->add_option("dir", report_dir, "the mission's --out directory")->required()->check(CLI::ExistingDirectory);
+
   auto* bench = app.add_subcommand("bench", "benchmarks");
   bench->require_subcommand(1);
   bool json = false;
@@ -58,6 +64,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (*nmpc) return rtgnav_tools::bench_nmpc(json);
   if (*mission_cmd) return rtgnav_tools::mission_command(mission);
+  if (*report) return rtgnav_tools::report_command(report_dir);
   if (*planner) return rtgnav_tools::bench_planner(json, trials, solver);
   if (*plan_cmd) return rtgnav_tools::plan_command(plan);
   if (*perception) {

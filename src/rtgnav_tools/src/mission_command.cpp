@@ -7,11 +7,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <vector>
 
 #include "mission_evaluator.hpp"
 #include "mission_runner.hpp"
 #include "planner_map.hpp"
+#include "report_command.hpp"
+#include "rtgnav_planner/trajectory_evaluation.hpp"
 
 namespace rtgnav_tools {
 
@@ -19,32 +22,60 @@ using namespace rtgnav;
 
 namespace {
 
-// The time series of one run: odometry with the reference it was tracking, and power.
-void write_series(const std::string& path, const MissionLog& log) {
+// The time series of one run, a row per odometry sample: pose, speed, the reference it was
+// tracking and the errors, the planned P_cons there (the tracked trajectory on the true
+// terrain), the measured power, the cap and the state of charge.
+void write_series(const std::string& path, const MissionLog& log, const terrain::SurfaceMapper& truth,
+                  const power::PowerConfig& power) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
-  out << "t,x,y,yaw,pitch,v_body,x_ref,y_ref,yaw_ref,v_ref,measured_power_w,soc\n";
-  size_t power = 0, battery = 0;
-  const TrackedTrajectory* active = nullptr;
-  size_t next_trajectory = 0;
+  out << "t,x,y,yaw,pitch,v_body,x_ref,y_ref,yaw_ref,v_ref,lateral_error_m,speed_error_m_s,planned_power_w,"
+         "measured_power_w,cap_w,soc\n";
+  std::map<const TrackedTrajectory*, planner::TrajectoryEvaluation> planned;  // 100 Hz, once per trajectory
+  const double cap_w = power.nominal_limit_w() + power.battery.max_discharge_w;
+  size_t power_index = 0, battery_index = 0;
   for (const auto& odom : log.odometry) {
-    while (next_trajectory < log.trajectories.size() && log.trajectories[next_trajectory].received_s <= odom.t_s) {
-      active = &log.trajectories[next_trajectory++];
-    }
-    while (power + 1 < log.power.size() && log.power[power + 1].t_s <= odom.t_s) ++power;
-    while (battery + 1 < log.battery.size() && log.battery[battery + 1].t_s <= odom.t_s) ++battery;
+    while (power_index + 1 < log.power.size() && log.power[power_index + 1].t_s <= odom.t_s) ++power_index;
+    while (battery_index + 1 < log.battery.size() && log.battery[battery_index + 1].t_s <= odom.t_s) ++battery_index;
+    const TrackingSample sample = tracking_sample(log, odom);
+    double planned_w = NAN;
     Eigen::Vector3d ref = Eigen::Vector3d::Constant(NAN);
-    double v_ref = NAN;
-    if (active && odom.t_s >= active->start_s) {
-      const double t = odom.t_s - active->start_s;
-      ref = active->spline.position(t);
-      const Eigen::Vector3d v = t < active->spline.duration() ? active->spline.velocity(t) : Eigen::Vector3d::Zero();
-      v_ref = std::hypot(v.x(), v.y());
+    if (sample.trajectory) {
+      auto found = planned.find(sample.trajectory);
+      if (found == planned.end()) {
+        found = planned.emplace(sample.trajectory, planner::evaluate_trajectory(sample.trajectory->spline, truth, power,
+                                                                                100.0, sample.trajectory->start_s)).first;
+      }
+      const auto& samples = found->second.samples;
+      planned_w = samples[std::min(samples.size() - 1, size_t(std::lround(sample.t_in_trajectory_s * 100.0)))].p_cons_w;
+      ref = sample.reference;
     }
-    out << odom.t_s << ',' << odom.pose.x() << ',' << odom.pose.y() << ',' << odom.pose.z() << ',' << odom.pitch_rad << ',' << odom.v_body_m_s
-        << ',' << ref.x() << ',' << ref.y() << ',' << ref.z() << ',' << v_ref << ','
-        << (log.power.empty() ? NAN : log.power[power].consumed_w) << ','
-        << (log.battery.empty() ? NAN : log.battery[battery].soc) << '\n';
+    const double nan = NAN;
+    out << odom.t_s << ',' << odom.pose.x() << ',' << odom.pose.y() << ',' << odom.pose.z() << ',' << odom.pitch_rad
+        << ',' << odom.v_body_m_s << ',' << ref.x() << ',' << ref.y() << ',' << ref.z() << ','
+        << (sample.trajectory ? sample.v_ref_m_s : nan) << ',' << (sample.trajectory ? sample.lateral_error_m : nan)
+        << ',' << (sample.trajectory ? sample.speed_error_m_s : nan) << ',' << planned_w << ','
+        << (log.power.empty() ? nan : log.power[power_index].consumed_w) << ',' << cap_w << ','
+        << (log.battery.empty() ? nan : log.battery[battery_index].soc) << '\n';
+  }
+}
+
+// The true terrain every 0.25 m for the plots: a comment line with the origin and spacing,
+// then one row of heights per y.
+void write_terrain(const std::string& path, const terrain::TerrainGrid& grid, const Eigen::Vector3d& start,
+                   const Eigen::Vector3d& goal) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  const double step = 0.25;
+  const Eigen::Vector2d size = grid.size_m();
+  const int cols = int(size.x() / step) + 1, rows = int(size.y() / step) + 1;
+  out << "# origin_x " << grid.origin_m().x() << " origin_y " << grid.origin_m().y() << " step " << step << " start_x "
+      << start.x() << " start_y " << start.y() << " goal_x " << goal.x() << " goal_y " << goal.y() << '\n';
+  for (int row = 0; row < rows; ++row) {
+    for (int col = 0; col < cols; ++col) {
+      out << (col ? "," : "") << grid.height(grid.origin_m().x() + col * step, grid.origin_m().y() + row * step);
+    }
+    out << '\n';
   }
 }
 
@@ -59,7 +90,10 @@ int mission_command(const MissionCommandOptions& options) {
     } else {
       modes = {planner::parse_planner_mode(options.planner)};
     }
-    if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
+    if (!options.out_dir.empty()) {
+      std::filesystem::create_directories(options.out_dir);
+      write_terrain(options.out_dir + "/terrain.csv", world.terrain.grid, world.start, world.goal);
+    }
     const terrain::SurfaceMapper truth(world.terrain.grid, rover_footprint(world.power.rover));
     MissionOptions run;
     run.progress = !options.json && isatty(STDERR_FILENO);
@@ -71,7 +105,9 @@ int mission_command(const MissionCommandOptions& options) {
       const MissionLog log = run_mission(options.scenario, world, mode, run);
       MissionMetrics metrics = evaluate_mission(log, truth, world.power);
       metrics.planner = planner::to_string(mode);
-      if (!options.out_dir.empty()) write_series(options.out_dir + "/" + metrics.planner + ".csv", log);
+      if (!options.out_dir.empty()) {
+        write_series(options.out_dir + "/" + metrics.planner + ".csv", log, truth, world.power);
+      }
       results.push_back(metrics);
     }
     std::string json = results.size() == 1 ? to_json(results[0]) : "[";
@@ -96,6 +132,9 @@ int mission_command(const MissionCommandOptions& options) {
         std::printf("the paper's Table I: energy P_pmax 198.9 W, P_tmax 202.52 W, e_y 0.10 m, e_vx 0.05 m/s; "
                     "Xu et al. P_pmax 235.8 W, Li et al. 234.7 W\n");
       }
+    }
+    if (!options.out_dir.empty() && report_command(options.out_dir) != 0) {
+      std::fprintf(stderr, "rtgnav mission: the plots were not drawn (see above); the data is in %s\n", options.out_dir.c_str());
     }
     bool all_reached = true;
     for (const auto& m : results) all_reached = all_reached && m.reached_goal;

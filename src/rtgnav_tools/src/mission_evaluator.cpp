@@ -20,18 +20,24 @@ const char* to_string(MissionEnding ending) {
   return "?";
 }
 
-namespace {
-
-// The trajectory being followed at time t: the last one received by then.
-const TrackedTrajectory* active_at(const MissionLog& log, double t) {
-  const TrackedTrajectory* active = nullptr;
+TrackingSample tracking_sample(const MissionLog& log, const OdometrySample& odom) {
+  TrackingSample sample;
+  const TrackedTrajectory* active = nullptr;  // the last one received by then
   for (const auto& trajectory : log.trajectories) {
-    if (trajectory.received_s <= t) active = &trajectory;
+    if (trajectory.received_s <= odom.t_s) active = &trajectory;
   }
-  return active;
+  if (!active || odom.t_s < active->start_s) return sample;
+  sample.trajectory = active;
+  sample.t_in_trajectory_s = odom.t_s - active->start_s;
+  const double t = sample.t_in_trajectory_s;
+  sample.reference = active->spline.position(t);
+  const Eigen::Vector3d v = t < active->spline.duration() ? active->spline.velocity(t) : Eigen::Vector3d::Zero();
+  sample.v_ref_m_s = std::hypot(v.x(), v.y());
+  const Eigen::Vector2d offset = odom.pose.head<2>() - sample.reference.head<2>();
+  sample.lateral_error_m = -std::sin(sample.reference.z()) * offset.x() + std::cos(sample.reference.z()) * offset.y();
+  sample.speed_error_m_s = odom.v_body_m_s * std::cos(odom.pitch_rad) - sample.v_ref_m_s;  // forward (projected) speed
+  return sample;
 }
-
-}  // namespace
 
 MissionMetrics evaluate_mission(const MissionLog& log, const terrain::SurfaceMapper& truth,
                                 const power::PowerConfig& power) {
@@ -60,16 +66,10 @@ MissionMetrics evaluate_mission(const MissionLog& log, const terrain::SurfaceMap
   size_t tracked = 0;
   for (const auto& odom : log.odometry) {
     if (odom.t_s > end_s) break;
-    const TrackedTrajectory* active = active_at(log, odom.t_s);
-    if (!active || odom.t_s < active->start_s) continue;
-    const double t = odom.t_s - active->start_s;
-    const Eigen::Vector3d ref = active->spline.position(t);
-    const Eigen::Vector3d ref_velocity = t < active->spline.duration() ? active->spline.velocity(t) : Eigen::Vector3d::Zero();
-    const Eigen::Vector2d offset = odom.pose.head<2>() - ref.head<2>();
-    const double lateral = -std::sin(ref.z()) * offset.x() + std::cos(ref.z()) * offset.y();
-    const double forward = odom.v_body_m_s * std::cos(odom.pitch_rad);
-    lateral2 += lateral * lateral;
-    speed2 += std::pow(forward - std::hypot(ref_velocity.x(), ref_velocity.y()), 2);
+    const TrackingSample sample = tracking_sample(log, odom);
+    if (!sample.trajectory) continue;
+    lateral2 += sample.lateral_error_m * sample.lateral_error_m;
+    speed2 += sample.speed_error_m_s * sample.speed_error_m_s;
     ++tracked;
   }
   if (tracked > 0) {

@@ -16,6 +16,16 @@
 
 namespace rtgnav_tools {
 
+// The reference the rover was tracking at an odometry sample (the last trajectory received
+// by then, once started) and the errors against it.
+struct TrackingSample {
+  const TrackedTrajectory* trajectory = nullptr;  // null: not tracking yet
+  double t_in_trajectory_s = 0;
+  Eigen::Vector3d reference = Eigen::Vector3d::Zero();
+  double v_ref_m_s = 0, lateral_error_m = 0, speed_error_m_s = 0;
+};
+TrackingSample tracking_sample(const MissionLog& log, const OdometrySample& odom);
+
 struct MissionMetrics {
   std::string planner;
   bool reached_goal = false;
