@@ -39,7 +39,8 @@ if(BUILD_TESTING)
   add_executable(test_mission test/test_mission_evaluator.cpp test/test_mission_end_to_end.cpp)
   target_link_libraries(test_mission PRIVATE rtgnav_tools_commands GTest::gtest_main)
   target_compile_definitions(test_mission PRIVATE
-    RTGNAV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/scenarios")
+    RTGNAV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/scenarios"
+    RTGNAV_REPORT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/scripts/rtgnav_report.py")
   gtest_discover_tests(test_mission DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "ROS_LOCALHOST_ONLY=1" TIMEOUT 600)
   # The command runs: a one-scan benchmark exits 0 and prints its JSON.
   add_test(NAME rtgnav_bench_perception_json COMMAND rtgnav bench perception --json --scans 1)

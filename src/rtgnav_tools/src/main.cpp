@@ -1,6 +1,7 @@
 // rtgnav: the project's command, one executable with subcommands (CLI11).
 //   rtgnav plan SCENARIO.yaml [--planner energy|baseline|speedcap|all] [--solver lbfgs|ipopt] [--json] [--export FILE.csv]
-//   rtgnav mission SCENARIO.yaml [--planner energy|baseline|speedcap|all] [--out DIR] [--json] [--real-time-factor F] [--dds]
+//   rtgnav mission SCENARIO.yaml [--planner energy|baseline|speedcap|all] [--out DIR] [--json] [--real-time-factor F]
+//                  [--dds] [--log-level L]
 //   rtgnav report DIR
 //   rtgnav bench perception [--json] [--scans N]
 //   rtgnav bench planner [--json] [--trials N] [--solver lbfgs|ipopt]
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
   mission_cmd->add_option("--real-time-factor", mission.real_time_factor, "0: as fast as possible (default); 1: real time")
       ->check(CLI::NonNegativeNumber);
   mission_cmd->add_flag("--dds", mission.dds, "also on DDS (localhost) so ROS 2 tools can watch");
+  mission_cmd->add_option("--log-level", mission.log_level, "the components' log level")
+      ->check(CLI::IsMember({"debug", "info", "warn", "error", "fatal"}));
 
   std::string report_dir;
   auto* report = app.add_subcommand("report", "re-draw the plots of a `rtgnav mission --out DIR` directory");

@@ -99,6 +99,7 @@ int mission_command(const MissionCommandOptions& options) {
     run.progress = !options.json && isatty(STDERR_FILENO);
     run.real_time_factor = options.real_time_factor;
     run.enable_dds = options.dds;
+    run.log_level = options.log_level;
     run.work_dir = options.out_dir.empty() ? std::filesystem::temp_directory_path().string() : options.out_dir;
     std::vector<MissionMetrics> results;
     for (const auto mode : modes) {

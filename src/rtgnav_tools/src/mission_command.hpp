@@ -11,6 +11,7 @@ struct MissionCommandOptions {
   bool json = false;
   double real_time_factor = 0.0;
   bool dds = false;
+  std::string log_level = "warn";
 };
 // `rtgnav mission`: returns the process exit code.
 int mission_command(const MissionCommandOptions& options);

@@ -62,6 +62,7 @@ MissionLog run_mission(const std::string& scenario_path, const ScenarioWorld& wo
   context_options.enable_dds = options.enable_dds;
   context_options.discovery_range = DiscoveryRange::Localhost;
   const auto context = Context::make(context_options);
+  context->logging()->set_default_level(parse_log_level(options.log_level));
   auto options_with = [&](std::vector<Parameter> parameters) {
     NodeOptions node_options;
     node_options.with_context(context);

@@ -20,6 +20,7 @@ struct MissionOptions {
   double real_time_factor = 0.0;  // 0: as fast as possible; 1: real time
   bool enable_dds = false;        // true: also on DDS (localhost), for ROS 2 tools to watch
   std::string work_dir = "/tmp";  // where the coarse prior DEM is written for perception
+  std::string log_level = "warn"; // the components' log level (debug, info, warn, error, fatal)
 };
 
 // Throws std::runtime_error (a component that fails to load or to configure, a prior map

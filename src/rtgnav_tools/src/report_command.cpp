@@ -18,8 +18,8 @@ std::filesystem::path report_script() {
 
 }  // namespace
 
-int report_command(const std::string& out_dir) {
-  const std::filesystem::path script = report_script();
+int report_command(const std::string& out_dir, const std::string& script_path) {
+  const std::filesystem::path script = script_path.empty() ? report_script() : std::filesystem::path(script_path);
   if (!std::filesystem::exists(script)) {
     std::fprintf(stderr, "rtgnav report: %s is missing (is rtgnav_tools installed?)\n", script.c_str());
     return 1;

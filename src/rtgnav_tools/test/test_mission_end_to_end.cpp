@@ -9,6 +9,9 @@
 #include "mission_evaluator.hpp"
 #include "mission_runner.hpp"
 #include "planner_map.hpp"
+#include "report_command.hpp"
+
+#include <filesystem>
 
 using namespace rtgnav;
 using namespace rtgnav_tools;
@@ -51,6 +54,34 @@ TEST(MissionEndToEnd, EnergyPlannerReachesTheGoalWithinTheCapAndTheBaselineDoesN
   EXPECT_EQ(again.energy_wh, energy.energy_wh);
   EXPECT_EQ(again.replans, energy.replans);
   EXPECT_EQ(again.sim_time_s, energy.sim_time_s);
+}
+
+// `rtgnav mission --out`'s files for one run drawn as the four plots (looked at by hand:
+// titles, axis labels with units, legends); a directory without them is an error.
+TEST(MissionEndToEnd, TheReportDrawsTheFourPlotsFromAMissionDirectory) {
+  const std::string dir = testing::TempDir() + "rtgnav_report_test";
+  std::filesystem::create_directories(dir);
+  MissionMetrics m;
+  m.planner = "energy";
+  m.reached_goal = true;
+  m.ending = "reached_goal";
+  m.power_limit_w = 200;
+  std::ofstream(dir + "/metrics.json") << to_json(m) << "\n";
+  std::ofstream series(dir + "/energy.csv");
+  series << "t,x,y,yaw,pitch,v_body,x_ref,y_ref,yaw_ref,v_ref,lateral_error_m,speed_error_m_s,planned_power_w,"
+            "measured_power_w,cap_w,soc\n";
+  for (int i = 0; i < 50; ++i) {
+    series << 0.1 * i << ',' << 0.05 * i << ",1,0,0,0.5,0.05,1,0,0.5,0.01,0.0,150,151,200,0.9\n";
+  }
+  series.close();
+  std::ofstream(dir + "/terrain.csv") << "# origin_x 0 origin_y 0 step 0.25 start_x 0 start_y 1 goal_x 2.5 goal_y 1\n"
+                                      << "0,0.1,0.2\n0.1,0.2,0.3\n";
+  ASSERT_EQ(report_command(dir, RTGNAV_REPORT_SCRIPT), 0);
+  for (const char* plot : {"power.png", "paths.png", "tracking.png", "soc.png"}) {
+    EXPECT_GT(std::filesystem::file_size(dir + "/" + plot), 10000u) << plot;
+  }
+  std::filesystem::remove(dir + "/energy.csv");
+  EXPECT_NE(report_command(dir, RTGNAV_REPORT_SCRIPT), 0) << "a run's series is missing";
 }
 
 // A scenario variant in a temporary file.
