@@ -206,8 +206,18 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
   out.solve_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   out.ipopt_status = int(status);
   if (Ipopt::IsValid(solver_->app->Statistics())) out.iterations = solver_->app->Statistics()->IterationCount();
-  const bool solved = (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) &&
-                      out.solve_time_ms <= 1000 * config_.deadline_s && problem.solution().allFinite();
+  bool solved = (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) &&
+                out.solve_time_ms <= 1000 * config_.deadline_s && problem.solution().allFinite();
+  if (solved) {
+    // Never apply an input outside the bounds and rate limits it was solved for.
+    const Eigen::Vector2d first = problem.solution().segment<2>(problem.input_index(0, 0));
+    const double tolerance = 1e-6;
+    solved = first.x() >= c.v_min_m_s - tolerance && first.x() <= inputs.speed_limit_m_s[0] + tolerance &&
+             std::abs(first.y()) <= c.omega_max_rad_s + tolerance &&
+             std::abs(first.x() - last_input_.x()) <= c.a_max_m_s2 * dt + tolerance &&
+             std::abs(first.y() - last_input_.y()) <= c.omegadot_max_rad_s2 * dt + tolerance;
+    if (!solved) out.ipopt_status = 100;  // "solved" outside its own bounds
+  }
 
   Eigen::Vector2d u;
   if (solved) {
@@ -222,7 +232,9 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
     out.source = CommandSource::Solved;
   } else {
     ++failures_;
-    const std::string why = "solve " + std::string(out.solve_time_ms > 1000 * config_.deadline_s ? "ran past its deadline" : "failed") +
+    const std::string why = "solve " + std::string(out.solve_time_ms > 1000 * config_.deadline_s ? "ran past its deadline"
+                                                    : out.ipopt_status == 100 ? "returned an input outside its bounds"
+                                                                               : "failed") +
                             " (Ipopt status " + std::to_string(out.ipopt_status) + ", " + std::to_string(failures_) + " in a row)";
     if (!have_solution_ || failures_ > config_.max_failures) return stop(why + ": braking to a stop", false);
     ++steps_since_solution_;  // the last good solution's input for this step

@@ -30,13 +30,14 @@ void write_series(const std::string& path, const MissionLog& log, const terrain:
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
   out << "t,x,y,yaw,pitch,v_body,x_ref,y_ref,yaw_ref,v_ref,lateral_error_m,speed_error_m_s,planned_power_w,"
-         "measured_power_w,cap_w,soc\n";
+         "measured_power_w,cap_w,soc,tracker_source,power_bias_w,commanded_speed_m_s\n";
   std::map<const TrackedTrajectory*, planner::TrajectoryEvaluation> planned;  // 100 Hz, once per trajectory
   const double cap_w = power.nominal_limit_w() + power.battery.max_discharge_w;
-  size_t power_index = 0, battery_index = 0;
+  size_t power_index = 0, battery_index = 0, tracker_index = 0;
   for (const auto& odom : log.odometry) {
     while (power_index + 1 < log.power.size() && log.power[power_index + 1].t_s <= odom.t_s) ++power_index;
     while (battery_index + 1 < log.battery.size() && log.battery[battery_index + 1].t_s <= odom.t_s) ++battery_index;
+    while (tracker_index + 1 < log.tracker.size() && log.tracker[tracker_index + 1].t_s <= odom.t_s) ++tracker_index;
     const TrackingSample sample = tracking_sample(log, odom);
     double planned_w = NAN;
     Eigen::Vector3d ref = Eigen::Vector3d::Constant(NAN);
@@ -56,7 +57,10 @@ void write_series(const std::string& path, const MissionLog& log, const terrain:
         << (sample.trajectory ? sample.v_ref_m_s : nan) << ',' << (sample.trajectory ? sample.lateral_error_m : nan)
         << ',' << (sample.trajectory ? sample.speed_error_m_s : nan) << ',' << planned_w << ','
         << (log.power.empty() ? nan : log.power[power_index].consumed_w) << ',' << cap_w << ','
-        << (log.battery.empty() ? nan : log.battery[battery_index].soc) << '\n';
+        << (log.battery.empty() ? nan : log.battery[battery_index].soc) << ','
+        << (log.tracker.empty() ? -1 : log.tracker[tracker_index].source) << ','
+        << (log.tracker.empty() ? nan : log.tracker[tracker_index].power_bias_w) << ','
+        << (log.tracker.empty() ? nan : log.tracker[tracker_index].commanded_speed_m_s) << '\n';
   }
 }
 

@@ -35,6 +35,13 @@ struct TrackedTrajectory {
   rtgnav::planner::QuinticSpline<3> spline;
 };
 
+struct TrackerReport {
+  double t_s;
+  int source;                     // rtgnav_msgs/TrackingStatus SOURCE_*
+  double power_bias_w;
+  double commanded_speed_m_s;     // body speed sent on /cmd_vel
+};
+
 struct PlannerReport {
   double t_s;
   bool planned;                   // false: a failure (reason)
@@ -51,6 +58,7 @@ struct MissionLog {
   std::vector<BatteryReading> battery;
   std::vector<TrackedTrajectory> trajectories;
   std::vector<PlannerReport> plans;
+  std::vector<TrackerReport> tracker;
   MissionEnding ending = MissionEnding::Timeout;
   double goal_time_s = 0;         // sim time the mission ended
   double wall_time_s = 0;

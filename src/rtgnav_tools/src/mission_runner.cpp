@@ -14,6 +14,7 @@
 #include "rtgnav_msgs/msg/power_sample.hpp"
 #include "rtgnav_msgs/msg/power_status.hpp"
 #include "rtgnav_msgs/msg/spline_trajectory.hpp"
+#include "rtgnav_msgs/msg/tracking_status.hpp"
 #include "rtgnav_planner/trajectory_message.hpp"
 #include "rtgnav_terrain/heightmap_io.hpp"
 
@@ -128,6 +129,11 @@ MissionLog run_mission(const std::string& scenario_path, const ScenarioWorld& wo
           log.plans.push_back({Time(status.header().stamp()).seconds(), status.state() == S::STATE_PLANNED,
                                status.planning_time_s(), status.reason()});
         }
+      });
+  auto tracker_sub = recorder->create_subscription<rtgnav_msgs::msg::TrackingStatus>(
+      "/nmpc_tracker/status", QoS(10), [&](const rtgnav_msgs::msg::TrackingStatus& status) {
+        log.tracker.push_back({Time(status.header().stamp()).seconds(), int(status.source()), status.power_bias_w(),
+                               status.commanded_speed_m_s()});
       });
   auto goal_publisher = recorder->create_publisher<geometry_msgs::msg::PoseStamped>("/goal_pose", TransientLocalQoS(1));
 
