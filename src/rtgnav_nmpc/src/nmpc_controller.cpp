@@ -145,7 +145,11 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
     const TerrainAngles along = angles ? angles(inputs.state_reference[size_t(k)]) : TerrainAngles{};
     inputs.pitch_rad.push_back(along.pitch_rad);
     inputs.attitude_rad.push_back(along.attitude_rad);
-    if (k < Nc) inputs.speed_limit_m_s.push_back(c.v_max_m_s * std::cos(along.pitch_rad));
+    if (k < Nc) {  // the body's limits, projected
+      inputs.speed_limit_m_s.push_back(c.v_max_m_s * std::cos(along.pitch_rad));
+      inputs.acceleration_limit_m_s2.push_back(c.a_max_m_s2 * std::cos(along.pitch_rad));
+      inputs.yaw_acceleration_limit_rad_s2.push_back(c.omegadot_max_rad_s2 * std::cos(along.attitude_rad));
+    }
   }
   inputs.power_limit_w = power_limit_w_;
   inputs.power_bias_w = power_bias_w_;
@@ -214,8 +218,8 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
     const double tolerance = 1e-6;
     solved = first.x() >= c.v_min_m_s - tolerance && first.x() <= inputs.speed_limit_m_s[0] + tolerance &&
              std::abs(first.y()) <= c.omega_max_rad_s + tolerance &&
-             std::abs(first.x() - last_input_.x()) <= c.a_max_m_s2 * dt + tolerance &&
-             std::abs(first.y() - last_input_.y()) <= c.omegadot_max_rad_s2 * dt + tolerance;
+             std::abs(first.x() - last_input_.x()) <= inputs.acceleration_limit_m_s2[0] * dt + tolerance &&
+             std::abs(first.y() - last_input_.y()) <= inputs.yaw_acceleration_limit_rad_s2[0] * dt + tolerance;
     if (!solved) out.ipopt_status = 100;  // "solved" outside its own bounds
   }
 

@@ -138,8 +138,12 @@ bool NmpcProblem::get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Nu
     x_u[input_index(j, 1)] = config_.omega_max_rad_s;
   }
   for (Index r = 0; r < m; ++r) g_l[r] = g_u[r] = 0.0;  // dynamics
-  const double rate[2] = {config_.a_max_m_s2 * config_.dt_s, config_.omegadot_max_rad_s2 * config_.dt_s};
   for (int j = 0; j < Nc; ++j) {
+    const double rate[2] = {
+        config_.dt_s * (inputs_.acceleration_limit_m_s2.empty() ? config_.a_max_m_s2
+                                                                : inputs_.acceleration_limit_m_s2[size_t(j)]),
+        config_.dt_s * (inputs_.yaw_acceleration_limit_rad_s2.empty() ? config_.omegadot_max_rad_s2
+                                                                      : inputs_.yaw_acceleration_limit_rad_s2[size_t(j)])};
     for (int c = 0; c < 2; ++c) {
       // Row: U_j - U_{j-1} for j >= 1, U_0 alone (U_{-1} is a constant) for j = 0.
       const double offset = j == 0 ? inputs_.previous_input[c] : 0.0;

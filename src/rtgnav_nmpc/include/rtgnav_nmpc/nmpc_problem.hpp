@@ -50,6 +50,11 @@ struct NmpcInputs {
   // Upper bound of v per input U_j (j < N_c); empty: NmpcConfig::v_max_m_s. The body speed
   // limit projected on the slope: v_max cos(phi).
   std::vector<double> speed_limit_m_s;
+  // Per input U_j: the projected acceleration and yaw-acceleration limits, the body's
+  // a_max cos(phi) and omegadot_max cos(xi) (the wheels are what is rate limited; a
+  // projected limit let the body exceed them on slopes, the rover lag its commands, and
+  // the power rows count on a yaw deceleration the rover did not make). Empty: the config's.
+  std::vector<double> acceleration_limit_m_s2, yaw_acceleration_limit_rad_s2;
   // Power-aware mode: terrain under each step's reference pose, the cap and the bias.
   std::vector<double> pitch_rad, attitude_rad;               // per step k = 0..Np-1
   double power_limit_w = 0, power_bias_w = 0;
