@@ -35,6 +35,7 @@ TrajectoryEvaluation evaluate_trajectory(const QuinticSpline<3>& trajectory, con
                               terms.body_acceleration_m_s2, v.z(), a.z(),
                               pose.pitch_rad, pose.attitude_rad, terms.linear.value_w, terms.rotational.value_w,
                               terms.resistance.value_w, terms.consumed.value_w});
+    sample.consumed_w = terms.consumed.value_w;  // evaluated once: the profile takes it
     model_samples.push_back(sample);
     if (t >= duration) break;
   }

@@ -1,6 +1,7 @@
 #include "rtgnav_power/power_profile.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -36,11 +37,13 @@ PowerProfile evaluate_power_profile(const std::vector<TrajectorySample>& samples
                                   std::to_string(sample.time_s) + " does not follow " +
                                   std::to_string(samples[i - 1].time_s));
     }
-    double consumed;
-    try {
-      consumed = motion_power(rover, sample.state, options).consumed.value_w;
-    } catch (const std::invalid_argument& error) {
-      throw std::invalid_argument("power profile: sample " + std::to_string(i) + ": " + error.what());
+    double consumed = sample.consumed_w;
+    if (!std::isfinite(consumed)) {
+      try {
+        consumed = motion_power(rover, sample.state, options).consumed.value_w;
+      } catch (const std::invalid_argument& error) {
+        throw std::invalid_argument("power profile: sample " + std::to_string(i) + ": " + error.what());
+      }
     }
     available[i] = sources.available_w(sample.time_s, sample.panel_normal, sample.shadowed);
     profile.time_s.push_back(sample.time_s);

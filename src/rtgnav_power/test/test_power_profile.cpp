@@ -45,6 +45,23 @@ TEST(PowerProfile, PeakEnergyAndCrossingsOfALinearRamp) {
   EXPECT_NEAR(profile.energy_available_wh, 160.0 * 10.0 / 3600, 1e-12);
 }
 
+// A sample whose P_cons the caller already has is taken as given (not evaluated again):
+// the same states with their own values give the same profile; a different value is used.
+TEST(PowerProfile, PrecomputedConsumptionIsTakenAsGiven) {
+  const RoverParameters rover;
+  const PowerSources sources;
+  std::vector<TrajectorySample> samples, given;
+  for (int i = 0; i <= 100; ++i) samples.push_back(climbing(0.1 * i, 0.8, 5.0));
+  given = samples;
+  for (auto& sample : given) sample.consumed_w = motion_power(rover, sample.state).consumed.value_w;
+  const auto computed = evaluate_power_profile(samples, rover, sources, BatteryConfig{});
+  const auto taken = evaluate_power_profile(given, rover, sources, BatteryConfig{});
+  EXPECT_EQ(taken.consumed_w, computed.consumed_w);
+  EXPECT_EQ(taken.battery_soc, computed.battery_soc);
+  given[50].consumed_w = 500.0;
+  EXPECT_DOUBLE_EQ(evaluate_power_profile(given, rover, sources, BatteryConfig{}).peak_consumed_w, 500.0);
+}
+
 TEST(PowerProfile, BatteryFollowsTheSurplus) {
   const RoverParameters rover;
   PowerSources sources;  // 200 W

@@ -2,6 +2,7 @@
 // project uses (planned peak P_pmax, energy, time above the cap, battery along the way).
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "rtgnav_power/battery.hpp"
@@ -15,6 +16,9 @@ struct TrajectorySample {
   MotionState state;      // projected derivatives and terrain angles at time_s
   bool shadowed = false;
   Eigen::Vector3d panel_normal = Eigen::Vector3d::UnitZ();
+  // P_cons at `state` when the caller has already evaluated motion_power for it (dense
+  // trajectory evaluations do, for their per-term columns); NaN: evaluated here.
+  double consumed_w = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct PowerProfile {
