@@ -32,13 +32,9 @@ struct OdometryPose {
 };
 OdometryPose odometry_pose(const nav_msgs::msg::Odometry& odom) {
   const auto& p = odom.pose().pose();
-  const Eigen::Quaterniond q(p.orientation().w(), p.orientation().x(), p.orientation().y(), p.orientation().z());
-  const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
-  OdometryPose out;
-  out.pose = {p.position().x(), p.position().y(), std::atan2(R(1, 0), R(0, 0))};  // heading of body x
-  out.angles.pitch_rad = std::asin(std::clamp(R(2, 0), -1.0, 1.0));                // body x above the horizontal
-  out.angles.attitude_rad = std::acos(std::clamp(R(2, 2), -1.0, 1.0));             // body z from the vertical
-  return out;
+  const terrain::BodyAngles body =
+      terrain::body_angles(Eigen::Quaterniond(p.orientation().w(), p.orientation().x(), p.orientation().y(), p.orientation().z()));
+  return {{p.position().x(), p.position().y(), body.yaw_rad}, {body.pitch_rad, body.attitude_rad}};
 }
 
 class NmpcTrackerComponent : public Node {

@@ -29,7 +29,7 @@ using namespace rtgnav;
 namespace Status = rtgnav_msgs::msg::PlannerStatus_Constants;
 
 double yaw_of(const geometry_msgs::msg::Quaternion& q) {
-  return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+  return terrain::body_angles(Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z())).yaw_rad;
 }
 
 // The message's grid as a TerrainGrid: MapMetaData's origin is the corner of cell (0, 0),

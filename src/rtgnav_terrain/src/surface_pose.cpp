@@ -115,6 +115,12 @@ SurfacePose SurfaceMapper::pose_from(const Fit& f, double psi_rad) const {
   return p;
 }
 
+BodyAngles body_angles(const Eigen::Quaterniond& orientation) {
+  const Eigen::Matrix3d R = orientation.normalized().toRotationMatrix();
+  return {std::atan2(R(1, 0), R(0, 0)), std::asin(std::clamp(R(2, 0), -1.0, 1.0)),
+          std::acos(std::clamp(R(2, 2), -1.0, 1.0))};
+}
+
 SurfaceRisk SurfaceMapper::risk_from(const Fit& f) const {
   SurfaceRisk r;
   const double s = std::hypot(f.alpha, f.beta);

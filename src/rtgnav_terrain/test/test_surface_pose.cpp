@@ -41,6 +41,11 @@ TEST(SurfacePose, PlaneOfKnownSlopeAtSeveralHeadings) {
     EXPECT_LT((p.orientation * Eigen::Vector3d::UnitZ() - normal).norm(), 1e-6) << psi;
     const Eigen::Vector3d x_axis = p.orientation * Eigen::Vector3d::UnitX();
     EXPECT_NEAR(std::atan2(x_axis.y(), x_axis.x()), std::remainder(psi, 2 * M_PI), 1e-6) << psi;
+    // ... and back: heading, pitch and attitude from the orientation alone (odometry).
+    const BodyAngles angles = body_angles(p.orientation);
+    EXPECT_NEAR(angles.yaw_rad, std::remainder(psi, 2 * M_PI), 1e-9) << psi;
+    EXPECT_NEAR(angles.pitch_rad, p.pitch_rad, 1e-9) << psi;
+    EXPECT_NEAR(angles.attitude_rad, p.attitude_rad, 1e-9) << psi;
     const SurfaceRisk r = mapper.risk(10.0, 10.0, psi);
     EXPECT_NEAR(r.roughness_m, 0.0, 1e-5);
     EXPECT_NEAR(r.step_m, 0.0, 1e-5);

@@ -17,6 +17,7 @@
 #include "rtgnav_msgs/msg/tracking_status.hpp"
 #include "rtgnav_planner/trajectory_message.hpp"
 #include "rtgnav_terrain/heightmap_io.hpp"
+#include "rtgnav_terrain/surface_pose.hpp"
 
 namespace rtgnav_tools {
 
@@ -47,12 +48,6 @@ std::vector<Parameter> prior_map(const ScenarioWorld& world, const std::string& 
           {"prior.resolution_m", world.prior_map_resolution_m},
           {"prior.height_scale_m", scale.height_scale_m},
           {"prior.offset_m", scale.offset_m}};
-}
-
-double yaw_and_pitch(const geometry_msgs::msg::Quaternion& q, double* pitch) {
-  const Eigen::Matrix3d R = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
-  *pitch = std::asin(std::clamp(R(2, 0), -1.0, 1.0));
-  return std::atan2(R(1, 0), R(0, 0));
 }
 
 }  // namespace
@@ -100,8 +95,10 @@ MissionLog run_mission(const std::string& scenario_path, const ScenarioWorld& wo
       "/odom", SensorDataQoS(), [&](const nav_msgs::msg::Odometry& odom) {
         OdometrySample sample;
         sample.t_s = Time(odom.header().stamp()).seconds();
-        const double yaw = yaw_and_pitch(odom.pose().pose().orientation(), &sample.pitch_rad);
-        sample.pose = {odom.pose().pose().position().x(), odom.pose().pose().position().y(), yaw};
+        const auto& q = odom.pose().pose().orientation();
+        const terrain::BodyAngles body = terrain::body_angles(Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()));
+        sample.pitch_rad = body.pitch_rad;
+        sample.pose = {odom.pose().pose().position().x(), odom.pose().pose().position().y(), body.yaw_rad};
         sample.v_body_m_s = odom.twist().twist().linear().x();
         log.odometry.push_back(sample);
       });

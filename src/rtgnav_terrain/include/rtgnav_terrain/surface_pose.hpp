@@ -47,6 +47,15 @@ struct SurfacePose {
   Eigen::Matrix3d d_normal = Eigen::Matrix3d::Zero();  // columns: dn/dx, dn/dy, dn/dpsi
 };
 
+// What a body orientation (x forward, z up; SurfacePose::orientation, an odometry pose)
+// says of the SE(2) state and the terrain angles: the projected heading, the pitch of the
+// body x axis above the horizontal and the attitude (tilt of body z from the vertical) —
+// SurfacePose's psi, pitch_rad and attitude_rad for a rover sitting on the surface.
+struct BodyAngles {
+  double yaw_rad = 0, pitch_rad = 0, attitude_rad = 0;
+};
+BodyAngles body_angles(const Eigen::Quaterniond& orientation);
+
 struct SurfaceRisk {
   double slope_rad = 0;     // xi
   double roughness_m = 0;   // RMS residual of the plane fit over the footprint
