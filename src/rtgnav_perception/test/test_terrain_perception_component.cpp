@@ -13,6 +13,7 @@
 #include "nav_msgs/msg/odometry.hpp"
 #include "rtgnav_msgs/msg/terrain_map.hpp"
 #include "rtgnav_sim/lidar.hpp"
+#include "rtgnav_sim/point_cloud_message.hpp"
 #include "rtgnav_terrain/surface_pose.hpp"
 #include "rtgnav_testing/component_fixture.hpp"
 #include "sensor_msgs/msg/point_cloud2.hpp"
@@ -51,21 +52,7 @@ Recording record_scan(double x, double y, double psi, rtgnav::Time stamp) {
   r.odom.pose().pose().orientation().z(pose.orientation.z());
   r.odom.pose().pose().orientation().w(pose.orientation.w());
   r.cloud.header().stamp(stamp.to_msg());
-  r.cloud.height(1);
-  r.cloud.width(uint32_t(points.size()));
-  const char* names[] = {"x", "y", "z", "intensity"};
-  for (uint32_t i = 0; i < 4; ++i) {
-    sensor_msgs::msg::PointField field;
-    field.name(names[i]);
-    field.offset(4 * i);
-    field.datatype(sensor_msgs::msg::PointField_Constants::FLOAT32);
-    field.count(1);
-    r.cloud.fields().push_back(field);
-  }
-  r.cloud.point_step(16);
-  r.cloud.row_step(16 * r.cloud.width());
-  const auto* bytes = reinterpret_cast<const uint8_t*>(points.data());
-  r.cloud.data().assign(bytes, bytes + r.cloud.row_step());
+  rtgnav::sim::fill_point_cloud(r.cloud, points);
   return r;
 }
 

@@ -18,6 +18,7 @@
 #include "rtgnav_msgs/msg/power_sample.hpp"
 #include "rtgnav_power/power_config.hpp"
 #include "rtgnav_sim/lidar.hpp"
+#include "rtgnav_sim/point_cloud_message.hpp"
 #include "rtgnav_sim/power_sensor.hpp"
 #include "rtgnav_sim/rover_kinematics.hpp"
 #include "rtgnav_terrain/heightmap_io.hpp"
@@ -254,23 +255,7 @@ class TerrainSimComponent : public Node {
     auto cloud = std::make_unique<sensor_msgs::msg::PointCloud2>();
     cloud->header().stamp(now().to_msg());
     cloud->header().frame_id("lidar");
-    cloud->height(1);
-    cloud->width(static_cast<uint32_t>(points.size()));
-    const char* names[] = {"x", "y", "z", "intensity"};
-    for (uint32_t i = 0; i < 4; ++i) {
-      sensor_msgs::msg::PointField field;
-      field.name(names[i]);
-      field.offset(4 * i);
-      field.datatype(sensor_msgs::msg::PointField_Constants::FLOAT32);
-      field.count(1);
-      cloud->fields().push_back(field);
-    }
-    cloud->is_bigendian(false);
-    cloud->point_step(sizeof(sim::LidarPoint));
-    cloud->row_step(static_cast<uint32_t>(sizeof(sim::LidarPoint) * points.size()));
-    const auto* bytes = reinterpret_cast<const uint8_t*>(points.data());
-    cloud->data().assign(bytes, bytes + cloud->row_step());
-    cloud->is_dense(true);
+    sim::fill_point_cloud(*cloud, points);
     points_publisher_->publish(std::move(cloud));
   }
 
