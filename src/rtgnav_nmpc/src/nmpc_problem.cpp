@@ -269,12 +269,17 @@ void NmpcProblem::visit_jacobian(const Number* x, Emit&& emit) const {
     for (int k = 0; k < Np; ++k) {
       const StepPower p = power_of_step(x, k, false);
       // z's entries may name one variable twice (k >= Nc: the same input): emit each
-      // variable once with its summed derivative.
-      std::map<int, double> by_variable;
+      // variable once, in z's order, with its summed derivative (no allocation per row).
       for (int i = 0; i < 4; ++i) {
-        if (p.ids[i] >= 0) by_variable[p.ids[i]] += p.gradient[i];
+        bool first = p.ids[i] >= 0;
+        for (int before = 0; before < i && first; ++before) first = p.ids[before] != p.ids[i];
+        if (!first) continue;
+        double derivative = 0;
+        for (int same = i; same < 4; ++same) {
+          if (p.ids[same] == p.ids[i]) derivative += p.gradient[same];
+        }
+        emit(3 * Np + 2 * Nc + k, p.ids[i], derivative);
       }
-      for (const auto& [variable, derivative] : by_variable) emit(3 * Np + 2 * Nc + k, variable, derivative);
     }
   }
 }
