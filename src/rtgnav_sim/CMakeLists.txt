@@ -15,7 +15,7 @@ find_package(sensor_msgs REQUIRED)
 find_package(rosgraph_msgs REQUIRED)
 
 # The simulator's models: no DDS.
-add_library(rtgnav_sim SHARED src/lidar.cpp src/power_sensor.cpp src/rover_kinematics.cpp)
+add_library(rtgnav_sim SHARED src/heightfield_ray_caster.cpp src/lidar.cpp src/power_sensor.cpp src/rover_kinematics.cpp)
 add_library(rtgnav_sim::rtgnav_sim ALIAS rtgnav_sim)
 target_include_directories(rtgnav_sim PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")

@@ -3,7 +3,9 @@
 
 #include <cmath>
 #include <functional>
+#include <random>
 
+#include "rtgnav_sim/heightfield_ray_caster.hpp"
 #include "rtgnav_sim/lidar.hpp"
 #include "rtgnav_sim/power_sensor.hpp"
 #include "rtgnav_sim/rover_kinematics.hpp"
@@ -175,6 +177,78 @@ TEST(Lidar, HitsASlopedWallAtItsExactDistance) {
   const sim::Lidar lidar(grid, parameters);
   EXPECT_NEAR(lidar.cast({20, 20, 1}, {1, 0, 0}), 6.0, 1e-3);
   EXPECT_LT(lidar.cast({20, 20, 1}, {-1, 0, 0}), 0.0) << "nothing behind within range";
+}
+
+// An independent reference: march the ray in 0.5 mm steps over grid.height() (the bilinear
+// surface) and bisect the first step that ends at or below it.
+double marched_range(const terrain::TerrainGrid& grid, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                     double range_m) {
+  auto clearance = [&](double s) {
+    const Eigen::Vector3d p = origin + s * direction;
+    return p.z() - grid.height(p.x(), p.y());
+  };
+  const double step = 5e-4;
+  for (double s = 0; s < range_m; s += step) {
+    const double next = std::min(s + step, range_m);
+    const Eigen::Vector3d p = origin + next * direction;
+    if (!grid.contains(p.x(), p.y())) return -1;
+    if (clearance(next) <= 0) {
+      double above = s, below = next;
+      for (int i = 0; i < 40; ++i) (clearance(0.5 * (above + below)) > 0 ? above : below) = 0.5 * (above + below);
+      return 0.5 * (above + below);
+    }
+  }
+  return -1;
+}
+
+TEST(HeightfieldRayCaster, AgreesWithADenseMarchOnRoughTerrain) {
+  // Rough ground: node heights uniform in [0, 0.4] m at 0.1 m (slopes up to 4) on a swell.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> bump(0.0, 0.4);
+  const auto grid = grid_from([&](double x, double y) { return 0.5 * std::sin(0.3 * x) * std::cos(0.2 * y) + bump(rng); },
+                              12.0, 0.1);
+  const sim::HeightfieldRayCaster caster(grid);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int hits = 0, misses = 0, grazes_the_march_missed = 0;
+  const int rays = 1500;
+  for (int i = 0; i < rays; ++i) {
+    const Eigen::Vector3d origin(1 + 10 * unit(rng), 1 + 10 * unit(rng), 1.5 + unit(rng));
+    const double azimuth = 2 * M_PI * unit(rng), elevation = (-40 + 50 * unit(rng)) * M_PI / 180;
+    const Eigen::Vector3d direction(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+                                    std::sin(elevation));
+    const double exact = caster.cast(origin, direction, 8.0);
+    const double marched = marched_range(grid, origin, direction, 8.0);
+    if (exact >= 0) {
+      const Eigen::Vector3d p = origin + exact * direction;
+      ASSERT_NEAR(p.z(), grid.height(p.x(), p.y()), 1e-6) << "ray " << i << ": the hit lies on the surface";
+    }
+    if (marched >= 0) {
+      ASSERT_GE(exact, 0) << "ray " << i << " missed a surface the march found at " << marched;
+      ASSERT_LE(exact, marched + 1e-6) << "ray " << i << " went past the first surface";
+      if (exact < marched - 1e-3) ++grazes_the_march_missed;  // a graze shallower than a march step
+      ++hits;
+    } else {
+      if (exact >= 0) ++grazes_the_march_missed;
+      ++misses;
+    }
+  }
+  EXPECT_GT(hits, rays / 4);
+  EXPECT_GT(misses, rays / 20);
+  EXPECT_LE(grazes_the_march_missed, rays / 100);
+}
+
+TEST(HeightfieldRayCaster, NoReturnFromUnderTheGroundOrOffTheGrid) {
+  const auto grid = grid_from([](double, double) { return 1.0; }, 10.0, 0.1);
+  const sim::HeightfieldRayCaster caster(grid);
+  EXPECT_LT(caster.cast({5, 5, 0.5}, {0, 0, 1}, 10), 0.0) << "below the surface";
+  EXPECT_LT(caster.cast({-1, 5, 2}, {0, 0, -1}, 10), 0.0) << "origin off the grid";
+  EXPECT_LT(caster.cast({5, 5, 2}, {1, 0, 0}, 10), 0.0) << "leaves the grid above the ground";
+  EXPECT_NEAR(caster.cast({5, 5, 2}, {0, 0, -1}, 10), 1.0, 1e-12) << "straight down";
+  EXPECT_LT(caster.cast({5, 5, 2}, {0, 0, -1}, 0.9), 0.0) << "out of range";
+  // Along a cell boundary with a rounding-sized sideways component (cos(3 pi / 2)): it
+  // once crawled along the boundary in 1e-9 m steps.
+  const Eigen::Vector3d along = Eigen::Vector3d(std::cos(1.5 * M_PI), -1, -1).normalized();
+  EXPECT_NEAR(caster.cast({5, 5, 2}, along, 10), std::sqrt(2.0), 1e-9);
 }
 
 TEST(PowerSensor, WithoutMismatchAndNoiseItIsTheModelExactly) {

@@ -1,7 +1,6 @@
 // A spinning multi-channel LiDAR over the heightfield: channels spread evenly over the
-// vertical field of view, horizontal_samples azimuths per turn, each ray marched over
-// the terrain with a step that can never jump a surface (bounded by the terrain's
-// steepest slope), then bisected to the hit: exact to the heightfield's own resolution.
+// vertical field of view, horizontal_samples azimuths per turn, each ray cast exactly
+// against the terrain's bilinear surface (HeightfieldRayCaster).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -9,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "rtgnav_sim/heightfield_ray_caster.hpp"
 #include "rtgnav_terrain/terrain_grid.hpp"
 
 namespace rtgnav::sim {
@@ -22,7 +22,6 @@ struct LidarParameters {
   double rate_hz = 10.0;
   double mount_height_m = 1.0;   // along body z above the rover's reference point
   double noise_m = 0.0;          // standard deviation of range noise
-  double hit_tolerance_m = 1e-4; // bisection stops when the bracket is this short
 };
 
 struct LidarPoint {
@@ -42,12 +41,9 @@ class Lidar {
   const std::vector<Eigen::Vector3d>& beam_directions() const { return directions_; }  // sensor frame
 
  private:
-  const terrain::TerrainGrid& grid_;
-  const terrain::Layer& elevation_;   // looked up once: a layer lookup is a string-keyed search (12 % of a mission)
-  Eigen::Vector2d lower_m_, upper_m_;  // the grid's extent
+  HeightfieldRayCaster caster_;
   LidarParameters parameters_;
   std::vector<Eigen::Vector3d> directions_;
-  double max_slope_ = 0;  // steepest gradient of the heightfield, bounding the march step
 };
 
 }  // namespace rtgnav::sim
