@@ -8,6 +8,7 @@
 // requested it publishes a waiting trajectory at the current pose.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -77,7 +78,6 @@ class PlannerComponent : public Node {
           if (pending_goal_) {
             plan();
           } else if (active_ && may_replan() && corridor_blocked()) {
-            RTGNAV_INFO(get_logger(), "replanning: the new map blocks the trajectory");
             plan();
           }
         });
@@ -144,13 +144,23 @@ class PlannerComponent : public Node {
   }
 
   // Does the new map put an obstacle within half the rover's width of what is left to drive?
-  bool corridor_blocked() const {
+  // A new map blocks the trajectory where it puts an obstacle within half the rover's width
+  // of the rest of it, closer by more than a cell than on the map it was planned on: a
+  // trajectory that already passed that close (the clearance term is a soft penalty) is no
+  // reason to replan, or every map would trigger one.
+  bool corridor_blocked() {
     const terrain::TerrainGrid& grid = *map_;
     if (!grid.has_layer("traversability")) return false;
     const terrain::TerrainGrid clearance = planner::clearance_map(grid);
     for (double t = planned_time_s(); t <= active_->duration(); t += 0.25) {
       const Eigen::Vector3d p = active_->position(t);
-      if (grid.contains(p.x(), p.y()) && clearance.height(p.x(), p.y()) < 0.5 * power_.rover.footprint_width_m) {
+      if (!grid.contains(p.x(), p.y())) continue;
+      const double now_m = clearance.height(p.x(), p.y());
+      const double planned_m =  // no traversability when planned: no obstacle was known
+          planned_clearance_ ? planned_clearance_->height(p.x(), p.y()) : std::numeric_limits<double>::infinity();
+      if (now_m < 0.5 * power_.rover.footprint_width_m && now_m < planned_m - grid.resolution_m()) {
+        RTGNAV_INFO(get_logger(), "replanning: the new map blocks the trajectory at (%.1f, %.1f) m: clearance %.2f m, "
+                    "%.2f m when planned", p.x(), p.y(), now_m, planned_m);
         return true;
       }
     }
@@ -208,6 +218,9 @@ class PlannerComponent : public Node {
       publish_plan(plan, mapper);
       active_ = plan.trajectory;
       active_start_ = now();
+      planned_clearance_ = grid.has_layer("traversability")
+                               ? std::make_unique<const terrain::TerrainGrid>(planner::clearance_map(grid))
+                               : nullptr;
       publish_status(Status::STATE_PLANNED, "", &plan);
       RTGNAV_INFO(get_logger(), "planned %.1f m in %.0f ms: %.1f s, peak %.1f W of %.1f W", plan.length_m,
                   plan.planning_time_ms, plan.duration_s, plan.planned_peak_w, plan.power_limit_w);
@@ -263,6 +276,7 @@ class PlannerComponent : public Node {
   Time active_start_;
   bool has_goal_ = false, holding_ = false;
   std::shared_ptr<const terrain::TerrainGrid> map_;
+  std::unique_ptr<const terrain::TerrainGrid> planned_clearance_;  // of the map the active trajectory was planned on
   std::shared_ptr<const nav_msgs::msg::Odometry> odom_;
   geometry_msgs::msg::PoseStamped goal_;
   bool pending_goal_ = false;
