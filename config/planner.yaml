@@ -7,5 +7,6 @@ planner:
     waypoint_spacing_m: 3.0       # front-end path resampled to one spline piece per ~3 m
     weight_time: 20.0             # rho_T: cost per second of duration against energy and smoothness
     power_sample_period_s: 0.1    # /trajectory's planned power profile
+    power_headroom_w: 1.0         # plan this far under the cap: the perceived map's slopes are not the ground's
     replan_tracking_error_m: 1.0  # replan from the current state past this distance from the trajectory
     replan_min_interval_s: 1.0    # at most one map- or tracking-triggered replan per interval (each takes 0.1-0.8 s)

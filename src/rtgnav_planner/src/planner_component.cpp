@@ -51,6 +51,20 @@ terrain::TerrainGrid grid_from(const rtgnav_msgs::msg::TerrainMap& message) {
   return grid;
 }
 
+// The power system as the planner plans with it: `headroom_w` less than it delivers, so
+// plans made on a perceived map (whose slopes differ from the ground's by a few tenths of a
+// degree) keep under the real cap; and the replan check on each new map has that much
+// hysteresis.
+power::PowerConfig with_headroom(power::PowerConfig power, double headroom_w) {
+  if (!(headroom_w >= 0)) throw std::invalid_argument("power_headroom_w: must be >= 0 W, not " + std::to_string(headroom_w));
+  if (power.sources.limit_w) {
+    *power.sources.limit_w -= headroom_w;
+  } else {
+    power.sources.rtg.power_w -= headroom_w;  // constant, whatever the sun does
+  }
+  return power;
+}
+
 class PlannerComponent : public Node {
  public:
   explicit PlannerComponent(const NodeOptions& options) : Node("planner", options) {
@@ -62,6 +76,7 @@ class PlannerComponent : public Node {
     power_sample_period_s_ = declare_parameter<double>("power_sample_period_s", 0.1);
     replan_tracking_error_m_ = declare_parameter<double>("replan_tracking_error_m", 1.0);
     replan_min_interval_s_ = declare_parameter<double>("replan_min_interval_s", 1.0);
+    planning_power_ = with_headroom(power_, declare_parameter<double>("power_headroom_w", 1.0));
 
     trajectory_publisher_ = create_publisher<rtgnav_msgs::msg::SplineTrajectory>("/trajectory", TransientLocalQoS(1));
     path_publisher_ = create_publisher<nav_msgs::msg::Path>("/plan", TransientLocalQoS(1));
@@ -77,7 +92,7 @@ class PlannerComponent : public Node {
           }
           if (pending_goal_) {
             plan();
-          } else if (active_ && may_replan() && corridor_blocked()) {
+          } else if (active_ && may_replan() && (corridor_blocked() || over_the_cap())) {
             plan();
           }
         });
@@ -167,6 +182,24 @@ class PlannerComponent : public Node {
     return false;
   }
 
+  // On a new map the rest of the trajectory may draw more than the cap where the map it was
+  // planned on was coarser (the prior) or had not seen a slope: energy and speedcap plans
+  // are replanned (the baseline ignores the cap by design).
+  bool over_the_cap() {
+    if (mode_ == planner::PlannerMode::Baseline) return false;
+    const terrain::SurfaceMapper mapper(*map_, {power_.rover.footprint_length_m, power_.rover.footprint_width_m, 5, 7});
+    const auto dense = planner::evaluate_trajectory(*active_, mapper, power_, 1.0 / power_sample_period_s_);
+    const double now_s = planned_time_s();
+    for (const auto& sample : dense.samples) {
+      if (sample.t_s >= now_s && sample.p_cons_w > cap_w()) {
+        RTGNAV_INFO(get_logger(), "replanning: on the new map the trajectory draws %.1f W at (%.1f, %.1f) m, over the "
+                    "cap %.1f W", sample.p_cons_w, sample.x_m, sample.y_m, cap_w());
+        return true;
+      }
+    }
+    return false;
+  }
+
   // A waiting trajectory at the current pose while power_budget holds the rover.
   void hold() {
     if (!odom_) return;
@@ -214,7 +247,7 @@ class PlannerComponent : public Node {
                                   odom_->twist().twist().angular().z()};
       }
       request.goal_pose = {goal_.pose().position().x(), goal_.pose().position().y(), yaw_of(goal_.pose().orientation())};
-      const planner::Plan plan = planner::plan_trajectory(grid, mapper, power_, request, mode_, config_);
+      const planner::Plan plan = planner::plan_trajectory(grid, mapper, planning_power_, request, mode_, config_);
       publish_plan(plan, mapper);
       active_ = plan.trajectory;
       active_start_ = now();
@@ -244,7 +277,7 @@ class PlannerComponent : public Node {
     const auto dense = planner::evaluate_trajectory(plan.trajectory, mapper, power_, 1.0 / power_sample_period_s_);
     message->power_sample_period_s(power_sample_period_s_);
     for (const auto& sample : dense.samples) message->planned_power_w().push_back(sample.p_cons_w);
-    message->power_limit_w(plan.power_limit_w);
+    message->power_limit_w(cap_w());  // the rover's, not the lower one planned under
     message->planned_peak_power_w(plan.planned_peak_w);
     message->planned_energy_wh(plan.energy_wh);
     message->planning_time_s(plan.planning_time_ms / 1000);
@@ -267,7 +300,9 @@ class PlannerComponent : public Node {
     path_publisher_->publish(std::move(path));
   }
 
-  power::PowerConfig power_;
+  double cap_w() const { return power_.nominal_limit_w() + power_.battery.max_discharge_w; }
+
+  power::PowerConfig power_, planning_power_;
   planner::PlannerMode mode_ = planner::PlannerMode::Energy;
   planner::PlannerConfig config_;
   double power_sample_period_s_ = 0.1;
@@ -276,7 +311,8 @@ class PlannerComponent : public Node {
   Time active_start_;
   bool has_goal_ = false, holding_ = false;
   std::shared_ptr<const terrain::TerrainGrid> map_;
-  std::unique_ptr<const terrain::TerrainGrid> planned_clearance_;  // of the map the active trajectory was planned on
+  std::unique_ptr<const terrain::TerrainGrid> planned_clearance_;
+  double active_limit_w_ = 0;  // the cap the active trajectory was planned under  // of the map the active trajectory was planned on
   std::shared_ptr<const nav_msgs::msg::Odometry> odom_;
   geometry_msgs::msg::PoseStamped goal_;
   bool pending_goal_ = false;
