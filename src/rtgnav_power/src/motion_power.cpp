@@ -110,6 +110,13 @@ MotionPower motion_power(const RoverParameters& rover, const MotionState& s, con
   rot.gradient.omega_rad_s = inertia * s.omegadot_rad_s2 * inv_c2;
   rot.gradient.omegadot_rad_s2 = inertia * s.omega_rad_s * inv_c2;
   rot.gradient.xi_rad = rot.value_w * 2.0 * sin_xi / cos_xi;
+  if (!options.yaw_braking_credit) {
+    MotionPowerOptions clamp;
+    clamp.regeneration_blend_w = options.regeneration_blend_w;
+    const Regenerated kept = apply_regeneration_policy(rot.value_w, clamp);
+    rot.value_w = kept.value_w;
+    rot.gradient = scaled(rot.gradient, kept.derivative);
+  }
 
   // P_res = (C0 + C1 v_B + C2 v_B^2) v_B, v_B >= 0 since v >= 0 and |phi| < pi/2
   PowerTerm& res = result.resistance;

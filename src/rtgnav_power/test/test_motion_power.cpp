@@ -73,11 +73,15 @@ TEST(MotionPowerGradients, MatchCentralDifferencesAtRandomStates) {
   std::mt19937 rng(20261213);
   const RoverParameters rover;
   for (bool regenerative : {false, true}) {
-    MotionPowerOptions options;
-    options.regenerative = regenerative;
-    for (int trial = 0; trial < 200; ++trial) {
-      expect_gradients_match(rover, random_state(rng), options,
-                             "trial " + std::to_string(trial) + (regenerative ? " regen" : ""));
+    for (bool yaw_braking_credit : {true, false}) {
+      MotionPowerOptions options;
+      options.regenerative = regenerative;
+      options.yaw_braking_credit = yaw_braking_credit;
+      for (int trial = 0; trial < 200; ++trial) {
+        expect_gradients_match(rover, random_state(rng), options,
+                               "trial " + std::to_string(trial) + (regenerative ? " regen" : "") +
+                                   (yaw_braking_credit ? "" : " no yaw braking credit"));
+      }
     }
   }
 }
@@ -205,6 +209,28 @@ TEST(MotionPower, BrakingDrawsNothingUnlessRegenerative) {
   const double eps = 1e-9, edge = blend.regeneration_blend_w;
   EXPECT_NEAR(rtgnav::power::apply_regeneration_policy(edge - eps, blend).derivative, 1.0, 1e-8);
   EXPECT_NEAR(rtgnav::power::apply_regeneration_policy(eps, blend).derivative, 0.0, 1e-8);
+}
+
+TEST(MotionPower, WithoutYawBrakingCreditASlowingTurnAddsNothing) {
+  // Climbing while a 0.8 rad/s turn slows at 1 rad/s^2: I omega omegadot = -54.4 W, which
+  // the paper's model nets against the climb's power; the bound does not.
+  MotionState s;
+  s.xdot_m_s = 0.8;
+  s.xddot_m_s2 = 0.3;
+  s.phi_rad = 10 * kDeg;
+  s.omega_rad_s = 0.8;
+  s.omegadot_rad_s2 = -1.0;
+  const RoverParameters rover;
+  const MotionPower paper = rtgnav::power::motion_power(rover, s);
+  EXPECT_NEAR(paper.rotational.value_w, -rover.inertia_z_kg_m2 * 0.8, 1e-12);
+  MotionPowerOptions bound;
+  bound.yaw_braking_credit = false;
+  const MotionPower bounded = rtgnav::power::motion_power(rover, s, bound);
+  EXPECT_DOUBLE_EQ(bounded.rotational.value_w, 0.0);
+  EXPECT_NEAR(bounded.consumed.value_w, paper.consumed.value_w + rover.inertia_z_kg_m2 * 0.8, 1e-9);
+  s.omegadot_rad_s2 = 1.0;  // a turn speeding up costs the same either way
+  EXPECT_DOUBLE_EQ(rtgnav::power::motion_power(rover, s, bound).consumed.value_w,
+                   rtgnav::power::motion_power(rover, s).consumed.value_w);
 }
 
 TEST(MotionPower, InvalidStatesNameTheField) {

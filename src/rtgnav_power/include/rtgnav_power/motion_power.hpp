@@ -73,6 +73,10 @@ struct MotionPower {
 struct MotionPowerOptions {
   bool regenerative = false;
   double regeneration_blend_w = 0.5;
+  // The paper nets a slowing turn's P_rot < 0 against the other terms. false: P_rot is
+  // clamped at 0 (smoothly, over the regeneration blend) — a bound that does not count on
+  // the turn's stored energy being released exactly when the model says.
+  bool yaw_braking_credit = true;
 };
 
 // All terms with their gradients. Throws std::invalid_argument for invalid states.
