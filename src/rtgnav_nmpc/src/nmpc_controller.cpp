@@ -177,7 +177,8 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
       lambda.segment<2>(3 * Np + 2 * j) = solver_->lambda.segment<2>(3 * Np + 2 * std::min(j + 1, Nc - 1));
     }
     if (c.power_aware) {
-      for (int k = 0; k < Np; ++k) lambda[3 * Np + 2 * Nc + k] = solver_->lambda[3 * Np + 2 * Nc + std::min(k + 1, Np - 1)];
+      for (int k = 0; k < Np; ++k) lambda[problem.power_row(k, false)] = solver_->lambda[problem.power_row(std::min(k + 1, Np - 1), false)];
+      for (int k = 0; k < Nc; ++k) lambda[problem.power_row(k, true)] = solver_->lambda[problem.power_row(std::min(k + 1, Nc - 1), true)];
     }
   } else {
     // Cold: the reference inputs (within bounds), rolled out from the measured pose.

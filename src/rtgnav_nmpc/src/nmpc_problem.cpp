@@ -13,7 +13,10 @@ constexpr double kInfinity = 2e19;  // beyond Ipopt's nlp_upper_bound_inf
 }
 
 // Step k's power and its derivatives in z = (v_j, v_j', omega_j, omega_j'), j the input
-// of step k and j' of step k-1 (-1: the input applied last, a constant).
+// of step k and j' of step k-1 (-1: the input applied last, a constant), at the step's end
+// (speeds U_j) or its start (speeds U_j'): the accelerations change at step boundaries, so
+// the start of a step, at the previous speeds, can draw more than its end — a turn that
+// stops slowing while the rover speeds up, say. Power rows hold at both ends.
 struct NmpcProblem::StepPower {
   double value_w = 0;
   Eigen::Vector4d gradient = Eigen::Vector4d::Zero();
@@ -21,7 +24,12 @@ struct NmpcProblem::StepPower {
   int ids[4] = {-1, -1, -1, -1};  // variable indices of z (-1: constant)
 };
 
-NmpcProblem::NmpcProblem(const NmpcConfig& config, const power::PowerConfig& power) : config_(config), power_(power) {
+NmpcProblem::NmpcProblem(const NmpcConfig& config, const power::PowerConfig& power)
+    : config_(config), power_(power), row_options_(power.options) {
+  // The rows bound the power: no credit for a slowing turn's stored energy, which the
+  // rover releases on its own schedule (its command ramps), not the step's (measured in a
+  // mission: 212 W against a cap of 200 W, the turn's credit -48 W in the rows).
+  row_options_.yaw_braking_credit = false;
   if (config.prediction_horizon < 1 || config.control_horizon < 1 ||
       config.control_horizon > config.prediction_horizon || !(config.dt_s > 0)) {
     throw std::invalid_argument("nmpc: need dt_s > 0 and 1 <= control_horizon (" +
@@ -31,8 +39,24 @@ NmpcProblem::NmpcProblem(const NmpcConfig& config, const power::PowerConfig& pow
 }
 
 int NmpcProblem::constraints() const {
-  return 3 * config_.prediction_horizon + 2 * config_.control_horizon +
-         (config_.power_aware ? config_.prediction_horizon : 0);
+  return 3 * config_.prediction_horizon + 2 * config_.control_horizon + power_rows();
+}
+
+int NmpcProblem::power_rows() const {
+  // Ends of the Np steps, and starts of the first Nc (later steps hold their input: start = end).
+  return config_.power_aware ? config_.prediction_horizon + config_.control_horizon : 0;
+}
+
+int NmpcProblem::power_row(int k, bool at_start) const {
+  const int first = 3 * config_.prediction_horizon + 2 * config_.control_horizon;
+  return at_start ? first + config_.prediction_horizon + k : first + k;
+}
+
+template <class Visit>
+void NmpcProblem::for_each_power_row(Visit&& visit) const {
+  if (!config_.power_aware) return;
+  for (int k = 0; k < config_.prediction_horizon; ++k) visit(power_row(k, false), k, false);
+  for (int k = 0; k < config_.control_horizon; ++k) visit(power_row(k, true), k, true);
 }
 
 void NmpcProblem::set_start(const Eigen::VectorXd& x, const Eigen::VectorXd& z_lower, const Eigen::VectorXd& z_upper,
@@ -55,16 +79,16 @@ Eigen::Vector2d NmpcProblem::input(const Number* x, int j) const {
   return {x[i], x[i + 1]};
 }
 
-NmpcProblem::StepPower NmpcProblem::power_of_step(const Number* x, int k, bool with_hessian) const {
+NmpcProblem::StepPower NmpcProblem::power_of_step(const Number* x, int k, bool at_start, bool with_hessian) const {
   const int j = input_of_step(k), j_before = k == 0 ? -1 : input_of_step(k - 1);
   const Eigen::Vector2d u = input(x, j), u_before = input(x, j_before);
   const double dt = config_.dt_s;
   // y = (v, a, omega, omegadot) = A z
   Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
-  A(0, 0) = 1;
+  A(0, at_start ? 1 : 0) = 1;
   A(1, 0) = 1 / dt;
   A(1, 1) = -1 / dt;
-  A(2, 2) = 1;
+  A(2, at_start ? 3 : 2) = 1;
   A(3, 2) = 1 / dt;
   A(3, 3) = -1 / dt;
   const Eigen::Vector4d z(u.x(), u_before.x(), u.y(), u_before.y());
@@ -77,7 +101,7 @@ NmpcProblem::StepPower NmpcProblem::power_of_step(const Number* x, int k, bool w
     s.omegadot_rad_s2 = at[3];
     s.phi_rad = inputs_.pitch_rad[size_t(k)];
     s.xi_rad = inputs_.attitude_rad[size_t(k)];
-    const power::PowerTerm p = power::motion_power(power_.rover, s, power_.options).consumed;
+    const power::PowerTerm p = power::motion_power(power_.rover, s, row_options_).consumed;
     *gradient = {p.gradient.xdot_m_s, p.gradient.xddot_m_s2, p.gradient.omega_rad_s, p.gradient.omegadot_rad_s2};
     return p.value_w;
   };
@@ -106,7 +130,9 @@ NmpcProblem::StepPower NmpcProblem::power_of_step(const Number* x, int k, bool w
   return result;
 }
 
-double NmpcProblem::step_power_w(const Number* x, int k) const { return power_of_step(x, k, false).value_w; }
+double NmpcProblem::step_power_w(const Number* x, int k, bool at_start) const {
+  return power_of_step(x, k, at_start, false).value_w;
+}
 
 bool NmpcProblem::get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) {
   n = variables();
@@ -151,12 +177,10 @@ bool NmpcProblem::get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Nu
       g_u[3 * Np + 2 * j + c] = offset + rate[c];
     }
   }
-  if (config_.power_aware) {
-    for (int k = 0; k < Np; ++k) {
-      g_l[3 * Np + 2 * Nc + k] = -kInfinity;
-      g_u[3 * Np + 2 * Nc + k] = inputs_.power_limit_w - inputs_.power_bias_w - config_.power_margin_w;
-    }
-  }
+  for_each_power_row([&](int row, int, bool) {
+    g_l[row] = -kInfinity;
+    g_u[row] = inputs_.power_limit_w - inputs_.power_bias_w - config_.power_margin_w;
+  });
   return true;
 }
 
@@ -231,9 +255,7 @@ bool NmpcProblem::eval_g(Index, const Number* x, bool, Index, Number* g) {
     g[3 * Np + 2 * j] = d.x();
     g[3 * Np + 2 * j + 1] = d.y();
   }
-  if (config_.power_aware) {
-    for (int k = 0; k < Np; ++k) g[3 * Np + 2 * Nc + k] = step_power_w(x, k);
-  }
+  for_each_power_row([&](int row, int k, bool at_start) { g[row] = step_power_w(x, k, at_start); });
   return true;
 }
 
@@ -265,23 +287,21 @@ void NmpcProblem::visit_jacobian(const Number* x, Emit&& emit) const {
       if (j >= 1) emit(3 * Np + 2 * j + c, input_index(j - 1, c), -1.0);
     }
   }
-  if (config_.power_aware) {
-    for (int k = 0; k < Np; ++k) {
-      const StepPower p = power_of_step(x, k, false);
-      // z's entries may name one variable twice (k >= Nc: the same input): emit each
-      // variable once, in z's order, with its summed derivative (no allocation per row).
-      for (int i = 0; i < 4; ++i) {
-        bool first = p.ids[i] >= 0;
-        for (int before = 0; before < i && first; ++before) first = p.ids[before] != p.ids[i];
-        if (!first) continue;
-        double derivative = 0;
-        for (int same = i; same < 4; ++same) {
-          if (p.ids[same] == p.ids[i]) derivative += p.gradient[same];
-        }
-        emit(3 * Np + 2 * Nc + k, p.ids[i], derivative);
+  for_each_power_row([&](int row, int k, bool at_start) {
+    const StepPower p = power_of_step(x, k, at_start, false);
+    // z's entries may name one variable twice (k >= Nc: the same input): emit each
+    // variable once, in z's order, with its summed derivative (no allocation per row).
+    for (int i = 0; i < 4; ++i) {
+      bool first = p.ids[i] >= 0;
+      for (int before = 0; before < i && first; ++before) first = p.ids[before] != p.ids[i];
+      if (!first) continue;
+      double derivative = 0;
+      for (int same = i; same < 4; ++same) {
+        if (p.ids[same] == p.ids[i]) derivative += p.gradient[same];
       }
+      emit(row, p.ids[i], derivative);
     }
-  }
+  });
 }
 
 template <class Emit>
@@ -323,12 +343,10 @@ void NmpcProblem::visit_hessian(const Number* x, Number obj_factor, const Number
     const int ids[3] = {state_index(k, 2), input_index(j, 0), input_index(j, 1)};
     emit_block(ids, H, 3, 1.0);
   }
-  if (config_.power_aware) {
-    for (int k = 0; k < Np; ++k) {
-      const StepPower p = power_of_step(x, k, true);
-      emit_block(p.ids, p.hessian, 4, lambda[3 * Np + 2 * Nc + k]);
-    }
-  }
+  for_each_power_row([&](int row, int k, bool at_start) {
+    const StepPower p = power_of_step(x, k, at_start, true);
+    emit_block(p.ids, p.hessian, 4, lambda[row]);
+  });
 }
 
 bool NmpcProblem::eval_jac_g(Index, const Number* x, bool, Index, Index nele_jac, Index* rows, Index* cols,

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "rtgnav_nmpc/nmpc_problem.hpp"
+#include "rtgnav_power/motion_power.hpp"
 
 using namespace rtgnav;
 using nmpc::NmpcProblem;
@@ -108,6 +109,58 @@ void check_derivatives(bool power_aware) {
 
 TEST(NmpcProblem, DerivativesMatchCentralDifferencesThroughTheTnlp) { check_derivatives(false); }
 TEST(NmpcProblem, PowerAwareDerivativesMatchCentralDifferencesThroughTheTnlp) { check_derivatives(true); }
+
+TEST(NmpcProblem, PowerRowsHoldAtBothEndsOfAStep) {
+  // The rows are the model (without yaw braking credit) at each end of a step: the end at
+  // the step's speeds, the start at the previous step's, both with the step's accelerations.
+  nmpc::NmpcConfig config;
+  config.prediction_horizon = 4;
+  config.control_horizon = 2;
+  config.dt_s = 0.05;
+  config.power_aware = true;
+  const power::PowerConfig power;
+  NmpcProblem problem(config, power);
+  nmpc::NmpcInputs inputs;
+  inputs.previous_input = {0.83, 0.80};
+  for (int k = 0; k < config.prediction_horizon; ++k) {
+    inputs.state_reference.emplace_back(0.05 * k, 0, 0);
+    inputs.input_reference.emplace_back(0.85, 0.75);
+    inputs.pitch_rad.push_back(0.167);
+    inputs.attitude_rad.push_back(0.169);
+  }
+  problem.set_inputs(inputs);
+  EXPECT_EQ(problem.power_rows(), 4 + 2);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(problem.variables());
+  x.segment<2>(problem.input_index(0, 0)) = Eigen::Vector2d(0.85, 0.75);
+  x.segment<2>(problem.input_index(1, 0)) = Eigen::Vector2d(0.845, 0.70);  // easing off the climb
+  auto model = [&](double v, double a, double omega, double omegadot) {
+    power::MotionState s;
+    s.xdot_m_s = v;
+    s.xddot_m_s2 = a;
+    s.omega_rad_s = omega;
+    s.omegadot_rad_s2 = omegadot;
+    s.phi_rad = 0.167;
+    s.xi_rad = 0.169;
+    power::MotionPowerOptions bound = power.options;
+    bound.yaw_braking_credit = false;
+    return power::motion_power(power.rover, s, bound).consumed.value_w;
+  };
+  const double a0 = (0.85 - 0.83) / 0.05, wd0 = (0.75 - 0.80) / 0.05, a1 = (0.845 - 0.85) / 0.05, wd1 = (0.70 - 0.75) / 0.05;
+  EXPECT_NEAR(problem.step_power_w(x.data(), 0, false), model(0.85, a0, 0.75, wd0), 1e-9);
+  EXPECT_NEAR(problem.step_power_w(x.data(), 0, true), model(0.83, a0, 0.80, wd0), 1e-9);
+  EXPECT_NEAR(problem.step_power_w(x.data(), 1, false), model(0.845, a1, 0.70, wd1), 1e-9);
+  EXPECT_NEAR(problem.step_power_w(x.data(), 1, true), model(0.85, a1, 0.75, wd1), 1e-9);
+  EXPECT_NEAR(problem.step_power_w(x.data(), 3, false), model(0.845, 0, 0.70, 0), 1e-9) << "held input: no acceleration";
+  // Slowing a little on a climb: the start, faster, draws more than the end.
+  EXPECT_GT(problem.step_power_w(x.data(), 1, true), problem.step_power_w(x.data(), 1, false));
+  // Both kinds of row are in g, in the rows power_row() names.
+  std::vector<double> g(size_t(problem.constraints()));
+  problem.set_start(x, Eigen::VectorXd::Zero(x.size()), Eigen::VectorXd::Zero(x.size()),
+                    Eigen::VectorXd::Zero(problem.constraints()));
+  ASSERT_TRUE(problem.eval_g(problem.variables(), x.data(), true, problem.constraints(), g.data()));
+  EXPECT_DOUBLE_EQ(g[size_t(problem.power_row(1, true))], problem.step_power_w(x.data(), 1, true));
+  EXPECT_DOUBLE_EQ(g[size_t(problem.power_row(3, false))], problem.step_power_w(x.data(), 3, false));
+}
 
 TEST(NmpcProblem, BadHorizonsAreErrors) {
   nmpc::NmpcConfig config;

@@ -84,11 +84,15 @@ class NmpcProblem : public Ipopt::TNLP {
 
   int variables() const { return 3 * config_.prediction_horizon + 2 * config_.control_horizon; }
   int constraints() const;
+  // The power-aware rows: step k's end (k < Np) and start (k < Nc); none in paper mode.
+  int power_rows() const;
+  int power_row(int k, bool at_start) const;
   int state_index(int k, int c) const { return k == 0 ? -1 : 3 * (k - 1) + c; }  // X_k, k >= 1
   int input_index(int j, int c) const { return j < 0 ? -1 : 3 * config_.prediction_horizon + 2 * j + c; }
   int input_of_step(int k) const { return std::min(k, config_.control_horizon - 1); }
-  // P_cons of step k at the packed variables x (power-aware rows, without the bias).
-  double step_power_w(const Number* x, int k) const;
+  // P_cons of step k at the packed variables x (power-aware rows, without the bias), at the
+  // step's end (its input's speeds) or its start (the previous input's speeds).
+  double step_power_w(const Number* x, int k, bool at_start = false) const;
 
   // Ipopt::TNLP
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override;
@@ -114,7 +118,8 @@ class NmpcProblem : public Ipopt::TNLP {
   struct StepPower;
   Eigen::Vector3d state(const Number* x, int k) const;
   Eigen::Vector2d input(const Number* x, int j) const;
-  StepPower power_of_step(const Number* x, int k, bool with_hessian) const;
+  StepPower power_of_step(const Number* x, int k, bool at_start, bool with_hessian) const;
+  template <class Visit> void for_each_power_row(Visit&& visit) const;  // visit(row, k, at_start)
   // Calls emit(row, col, value) for every Jacobian entry in a fixed order.
   template <class Emit> void visit_jacobian(const Number* x, Emit&& emit) const;
   // Calls emit(row, col, value) for every Hessian contribution (row >= col; repeats add up).
@@ -122,6 +127,7 @@ class NmpcProblem : public Ipopt::TNLP {
 
   NmpcConfig config_;
   const power::PowerConfig& power_;
+  power::MotionPowerOptions row_options_;  // the power rows' model: power_'s, without yaw braking credit
   NmpcInputs inputs_;
   Eigen::VectorXd start_x_, start_z_lower_, start_z_upper_, start_lambda_;
   Eigen::VectorXd solution_, z_lower_, z_upper_, lambda_;
