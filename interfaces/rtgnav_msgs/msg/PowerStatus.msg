@@ -11,6 +11,7 @@ uint8 state                     # one of STATE_*
 float64 available_w             # P_avail = P_RTG + P_solar now [W]
 float64 limit_w                 # the cap now: P_avail + the battery's discharge allowance [W]
 float64 consumed_w              # latest P_cons [W]
+builtin_interfaces/Time consumed_stamp  # when consumed_w was measured (its sample's stamp; zero before the first)
 float64 margin_w                # limit_w - consumed_w; negative while over the cap [W]
 float64 base_w                  # P_base [W]
 float64 motion_budget_w         # what motion may draw now: limit_w - base_w [W]

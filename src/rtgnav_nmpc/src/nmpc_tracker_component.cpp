@@ -7,6 +7,7 @@
 // (the rover sits on the terrain); the power-aware mode takes the cap and the measured power
 // from /power/status.
 #include <cmath>
+#include <deque>
 #include <memory>
 #include <optional>
 
@@ -75,8 +76,12 @@ class NmpcTrackerComponent : public Node {
     power_subscription_ = create_subscription<rtgnav_msgs::msg::PowerStatus>(
         "/power/status", QoS(10), [this](const rtgnav_msgs::msg::PowerStatus& status) {
           if (std::isfinite(status.limit_w())) controller_->set_power_limit(status.limit_w());
-          if (measured_state_ && std::isfinite(status.consumed_w())) {
-            controller_->add_power_measurement(status.consumed_w(), *measured_state_);
+          // The bias pairs the power with the motion state of the same instant: a state a
+          // tick off around a command change is tens of watts off (measured: jumps of 2 W
+          // in the bias, the cap overshot by 4 W).
+          const MotionSample* state = measured_at(Time(status.consumed_stamp()));
+          if (state && std::isfinite(status.consumed_w())) {
+            controller_->add_power_measurement(status.consumed_w(), state->state);
           }
         });
     timer_ = create_timer(Duration::from_seconds(config.nmpc.dt_s), [this] { control(); });
@@ -125,7 +130,24 @@ class NmpcTrackerComponent : public Node {
       }
     }
     measured_state_ = state;
+    measured_history_.push_back({Time(odom->header().stamp()), state});
+    if (measured_history_.size() > kMeasuredHistory) measured_history_.pop_front();
     odom_ = std::move(odom);
+  }
+
+  struct MotionSample {
+    Time stamp;
+    power::MotionState state;
+  };
+  static constexpr size_t kMeasuredHistory = 64;  // 0.64 s of 100 Hz odometry
+
+  // The measured state at exactly `stamp` (odometry and power samples share the sim's tick), or null.
+  const MotionSample* measured_at(Time stamp) const {
+    for (auto it = measured_history_.rbegin(); it != measured_history_.rend(); ++it) {
+      if (it->stamp == stamp) return &*it;
+      if (it->stamp < stamp) break;
+    }
+    return nullptr;
   }
 
   void control() {
@@ -182,6 +204,7 @@ class NmpcTrackerComponent : public Node {
   std::string refusal_, last_warning_;
   std::shared_ptr<const nav_msgs::msg::Odometry> odom_;
   std::optional<power::MotionState> measured_state_;
+  std::deque<MotionSample> measured_history_;  // recent measured states by odometry stamp
   std::shared_ptr<Publisher<geometry_msgs::msg::Twist>> cmd_publisher_;
   std::shared_ptr<Publisher<rtgnav_msgs::msg::TrackingStatus>> status_publisher_;
   std::shared_ptr<Subscription<rtgnav_msgs::msg::SplineTrajectory>> trajectory_subscription_;

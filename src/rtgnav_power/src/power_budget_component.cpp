@@ -67,6 +67,7 @@ class PowerBudgetComponent : public rtgnav::Node {
     rtgnav::power::PowerBudgetEvents events;
     try {
       events = budget_->add_sample(t, sample.consumed_w(), sample.available_w());
+      last_sample_stamp_ = sample.header().stamp();
     } catch (const std::invalid_argument& error) {
       RTGNAV_WARN(get_logger(), "ignoring power sample: %s", error.what());
       return;
@@ -114,6 +115,7 @@ class PowerBudgetComponent : public rtgnav::Node {
     status.available_w(s.available_w);
     status.limit_w(s.limit_w);
     status.consumed_w(s.consumed_w);
+    status.consumed_stamp(last_sample_stamp_);
     status.margin_w(s.margin_w);
     status.base_w(s.base_w);
     status.motion_budget_w(s.motion_budget_w);
@@ -153,6 +155,7 @@ class PowerBudgetComponent : public rtgnav::Node {
 
   PowerConfig config_;
   std::unique_ptr<PowerBudget> budget_;
+  builtin_interfaces::msg::Time last_sample_stamp_;  // of the sample behind consumed_w (for the NMPC's bias)
   double forecast_horizon_s_ = 60.0, forecast_period_s_ = 1.0, sample_timeout_s_ = 1.0;
   rtgnav::Time start_time_;
   Eigen::Vector3d panel_normal_ = Eigen::Vector3d::UnitZ();
