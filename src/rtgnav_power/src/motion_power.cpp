@@ -111,11 +111,13 @@ MotionPower motion_power(const RoverParameters& rover, const MotionState& s, con
   rot.gradient.omegadot_rad_s2 = inertia * s.omega_rad_s * inv_c2;
   rot.gradient.xi_rad = rot.value_w * 2.0 * sin_xi / cos_xi;
   if (!options.yaw_braking_credit) {
-    MotionPowerOptions clamp;
-    clamp.regeneration_blend_w = options.regeneration_blend_w;
-    const Regenerated kept = apply_regeneration_policy(rot.value_w, clamp);
-    rot.value_w = kept.value_w;
-    rot.gradient = scaled(rot.gradient, kept.derivative);
+    // softplus: smooth to every order (an optimiser's Newton steps stall on a kink or a
+    // jump in curvature), above max(P_rot, 0) by at most blend ln 2.
+    const double blend = options.yaw_braking_blend_w, x = rot.value_w / blend;
+    const double kept = blend * (std::max(x, 0.0) + std::log1p(std::exp(-std::abs(x))));
+    const double slope = x >= 0 ? 1.0 / (1.0 + std::exp(-x)) : std::exp(x) / (1.0 + std::exp(x));
+    rot.value_w = kept;
+    rot.gradient = scaled(rot.gradient, slope);
   }
 
   // P_res = (C0 + C1 v_B + C2 v_B^2) v_B, v_B >= 0 since v >= 0 and |phi| < pi/2

@@ -226,11 +226,15 @@ TEST(MotionPower, WithoutYawBrakingCreditASlowingTurnAddsNothing) {
   MotionPowerOptions bound;
   bound.yaw_braking_credit = false;
   const MotionPower bounded = rtgnav::power::motion_power(rover, s, bound);
-  EXPECT_DOUBLE_EQ(bounded.rotational.value_w, 0.0);
+  // blend softplus(-54.4 / blend) = blend ln(1 + e^-54.4): 0 to double precision.
+  EXPECT_NEAR(bounded.rotational.value_w, 0.0, 1e-20);
   EXPECT_NEAR(bounded.consumed.value_w, paper.consumed.value_w + rover.inertia_z_kg_m2 * 0.8, 1e-9);
-  s.omegadot_rad_s2 = 1.0;  // a turn speeding up costs the same either way
-  EXPECT_DOUBLE_EQ(rtgnav::power::motion_power(rover, s, bound).consumed.value_w,
-                   rtgnav::power::motion_power(rover, s).consumed.value_w);
+  s.omegadot_rad_s2 = 1.0;  // a turn speeding up costs the same either way, to within blend ln(1 + e^-54.4)
+  EXPECT_NEAR(rtgnav::power::motion_power(rover, s, bound).consumed.value_w,
+              rtgnav::power::motion_power(rover, s).consumed.value_w, 1e-9);
+  s.omegadot_rad_s2 = 0.0;  // at the kink of max(P_rot, 0): the bound's largest excess, blend ln 2
+  EXPECT_NEAR(rtgnav::power::motion_power(rover, s, bound).rotational.value_w, bound.yaw_braking_blend_w * std::log(2.0),
+              1e-12);
 }
 
 TEST(MotionPower, InvalidStatesNameTheField) {

@@ -74,9 +74,10 @@ struct MotionPowerOptions {
   bool regenerative = false;
   double regeneration_blend_w = 0.5;
   // The paper nets a slowing turn's P_rot < 0 against the other terms. false: P_rot is
-  // clamped at 0 (smoothly, over the regeneration blend) — a bound that does not count on
-  // the turn's stored energy being released exactly when the model says.
+  // replaced by blend * softplus(P_rot / blend) >= max(P_rot, 0) — a bound that does not
+  // count on the turn's stored energy being released exactly when the model says.
   bool yaw_braking_credit = true;
+  double yaw_braking_blend_w = 1.0;  // the bound's excess over max(P_rot, 0): at most blend ln 2
 };
 
 // All terms with their gradients. Throws std::invalid_argument for invalid states.
