@@ -39,8 +39,8 @@ TEST(MissionEndToEnd, EnergyPlannerReachesTheGoalWithinTheCapAndTheBaselineDoesN
   EXPECT_LT(energy.e_y_rms_m, 0.05);
   EXPECT_LT(energy.e_vx_rms_m_s, 0.05);
 
-  // The baseline plans over the cap; it may not reach the hill-top goal (it overshoots it
-  // by 0.36 m and the forward-only NMPC cannot come back within tolerance: see the README).
+  // The baseline plans over the cap (whether it reaches the goal is not its point: a forward-
+  // only NMPC that overshoots a hill-top goal cannot come back within tolerance).
   const MissionMetrics baseline = run(planner::PlannerMode::Baseline);
   EXPECT_GT(baseline.p_pmax_w, 1.1 * baseline.power_limit_w) << "no power term: plans over the cap";
 
