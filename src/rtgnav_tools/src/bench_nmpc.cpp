@@ -1,11 +1,14 @@
 // rtgnav bench nmpc: the NMPC's solve times over a long closed loop — a 50 m energy plan
 // across a generated lunar terrain, tracked at 20 Hz by rtgnav_nmpc against rtgnav_sim's
-// rover kinematics — for prediction horizons 20 and 40 (control horizon half of it), with
-// the real deadline (25 ms) and warm starts as the component runs them.
+// rover kinematics — for prediction horizons 20 and 40 (control horizon half of it), and
+// at 20 in the power-aware mode (its power rows under the 200 W cap, no measured bias),
+// with the real deadline (25 ms) and warm starts as the component runs them.
 #include "bench_nmpc.hpp"
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <utility>
 
 #include "planner_map.hpp"
 #include "rtgnav_nmpc/nmpc_controller.hpp"
@@ -22,21 +25,24 @@ namespace {
 
 struct HorizonResult {
   int horizon;
+  bool power_aware;
   std::vector<double> solve_ms, iterations;
   int steps = 0, fallbacks = 0, stops = 0;
   double rms_lateral_m = 0;
 };
 
-HorizonResult track(int horizon, const nmpc::TrackingReference& reference, const terrain::SurfaceMapper& mapper,
-                    const power::PowerConfig& power, bool progress) {
+HorizonResult track(int horizon, bool power_aware, const nmpc::TrackingReference& reference,
+                    const terrain::SurfaceMapper& mapper, const power::PowerConfig& power, bool progress) {
   nmpc::ControllerConfig config;
   config.nmpc.prediction_horizon = horizon;
   config.nmpc.control_horizon = horizon / 2;
+  config.nmpc.power_aware = power_aware;
   nmpc::NmpcController controller(config, power);
+  controller.set_power_limit(power.nominal_limit_w() + power.battery.max_discharge_w);  // as nmpc_tracker, until /power/status
   const nmpc::ReferencePoint start = reference.at(0);
   sim::RoverKinematics rover(mapper, {}, start.pose.x(), start.pose.y(), start.pose.z());
   const auto angles = nmpc::angles_on(mapper);
-  HorizonResult result{horizon, {}, {}};
+  HorizonResult result{horizon, power_aware, {}, {}};
   double lateral2 = 0;
   const double dt = config.nmpc.dt_s, end_s = reference.duration_s() + 2.0;
   for (double t = 0; t < end_s; t += dt) {
@@ -80,22 +86,27 @@ int bench_nmpc(bool json) {
   const nmpc::SplineReference reference(plan.trajectory);
   if (!json) std::printf("nmpc: tracking a %.1f m, %.1f s energy plan at 20 Hz, deadline 25 ms\n", plan.length_m, plan.duration_s);
   std::vector<HorizonResult> results;
-  for (int horizon : {20, 40}) results.push_back(track(horizon, reference, mapper, power, !json));
+  for (const auto& [horizon, power_aware] : {std::pair{20, false}, std::pair{40, false}, std::pair{20, true}}) {
+    results.push_back(track(horizon, power_aware, reference, mapper, power, !json));
+  }
   if (json) {
     std::printf("{\"route_m\": %.1f", plan.length_m);
     for (const auto& r : results) {
-      std::printf(", \"np%d_median_ms\": %.3f, \"np%d_p99_ms\": %.3f, \"np%d_max_ms\": %.3f, \"np%d_median_iterations\": %.0f, "
-                  "\"np%d_max_iterations\": %.0f, \"np%d_solves\": %d, \"np%d_fallbacks\": %d, \"np%d_rms_lateral_m\": %.4f",
-                  r.horizon, percentile(r.solve_ms, 0.5), r.horizon, percentile(r.solve_ms, 0.99), r.horizon,
-                  percentile(r.solve_ms, 1.0), r.horizon, percentile(r.iterations, 0.5), r.horizon,
-                  percentile(r.iterations, 1.0), r.horizon, r.steps, r.horizon, r.fallbacks, r.horizon, r.rms_lateral_m);
+      const std::string key = "np" + std::to_string(r.horizon) + (r.power_aware ? "_power_aware" : "");
+      const char* k = key.c_str();
+      std::printf(", \"%s_median_ms\": %.3f, \"%s_p99_ms\": %.3f, \"%s_max_ms\": %.3f, \"%s_median_iterations\": %.0f, "
+                  "\"%s_max_iterations\": %.0f, \"%s_solves\": %d, \"%s_fallbacks\": %d, \"%s_rms_lateral_m\": %.4f",
+                  k, percentile(r.solve_ms, 0.5), k, percentile(r.solve_ms, 0.99), k, percentile(r.solve_ms, 1.0), k,
+                  percentile(r.iterations, 0.5), k, percentile(r.iterations, 1.0), k, r.steps, k, r.fallbacks, k,
+                  r.rms_lateral_m);
     }
     std::printf("}\n");
   } else {
-    std::printf("%-6s %10s %10s %10s %12s %10s %8s %10s %14s\n", "N_p", "median_ms", "p99_ms", "max_ms", "median_iter",
+    std::printf("%-6s %-12s %10s %10s %10s %12s %10s %8s %10s %14s\n", "N_p", "mode", "median_ms", "p99_ms", "max_ms", "median_iter",
                 "max_iter", "solves", "fallbacks", "rms_lateral_m");
     for (const auto& r : results) {
-      std::printf("%-6d %10.2f %10.2f %10.2f %12.0f %10.0f %8d %10d %14.4f\n", r.horizon, percentile(r.solve_ms, 0.5),
+      std::printf("%-6d %-12s %10.2f %10.2f %10.2f %12.0f %10.0f %8d %10d %14.4f\n", r.horizon,
+                  r.power_aware ? "power_aware" : "paper", percentile(r.solve_ms, 0.5),
                   percentile(r.solve_ms, 0.99), percentile(r.solve_ms, 1.0), percentile(r.iterations, 0.5),
                   percentile(r.iterations, 1.0), r.steps, r.fallbacks, r.rms_lateral_m);
     }
