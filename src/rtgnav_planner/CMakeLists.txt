@@ -9,6 +9,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(rtgnav_terrain REQUIRED)
 find_package(rtgnav_power REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(OpenMP REQUIRED)  # gcc's libgomp: the optimiser's samples on all cores
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # Debian coinor-libipopt-dev (3.11)
 
 add_library(rtgnav_planner SHARED src/path_search.cpp src/quintic_spline.cpp src/trajectory_evaluation.cpp
@@ -18,7 +19,7 @@ add_library(rtgnav_planner::rtgnav_planner ALIAS rtgnav_planner)
 target_include_directories(rtgnav_planner PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(rtgnav_planner PUBLIC Eigen3::Eigen rtgnav_terrain::rtgnav_terrain rtgnav_power::rtgnav_power
-  PRIVATE lbfgs PkgConfig::IPOPT)  # Debian liblbfgs-dev, coinor-libipopt-dev
+  PRIVATE lbfgs PkgConfig::IPOPT OpenMP::OpenMP_CXX)  # Debian liblbfgs-dev, coinor-libipopt-dev
 
 find_package(rtgnav_core REQUIRED)
 find_package(rtgnav_msgs REQUIRED)

@@ -3,7 +3,9 @@
 #include <lbfgs.h>
 
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <vector>
 
 #include "rtgnav_planner/trajectory_evaluation.hpp"
 #include "rtgnav_power/smooth_penalty.hpp"
@@ -141,25 +143,53 @@ double TrajectoryObjective::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* 
   double total = spline.jerk_cost(jerk_weights);
   spline.jerk_cost_gradient(&d_coefficients, &d_durations, jerk_weights);
   const int samples = config_.samples_per_piece;
+  // Each sample's state and cost are independent of the others: computed on all cores
+  // (OpenMP, one static share each); the sums below run in one fixed order, so the result is
+  // the same to the bit on any number of threads.
+  struct Evaluated {
+    Eigen::Vector3d v, a, jerk;
+    SampleCost cost;
+  };
+  const long per_piece = samples + 1, count = long(durations.size()) * per_piece;
+  std::vector<Evaluated> evaluated(static_cast<size_t>(count));
+  std::vector<std::exception_ptr> failures(static_cast<size_t>(count));
+#pragma omp parallel for schedule(static)
+  for (long n = 0; n < count; ++n) {
+    const size_t i = size_t(n / per_piece);
+    // Trapezoid rule over the piece: sample j at t = (j / K) T.
+    const double t = double(n % per_piece) / samples * durations[i];
+    const TimePowers t_pow(t);
+    const auto& c = spline.coefficients(i);
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    Evaluated& e = evaluated[size_t(n)];
+    e.v = e.a = e.jerk = p;
+    for (int k = 0; k < 6; ++k) {
+      const Eigen::Vector3d ck = c.row(k).transpose();
+      p += t_pow(k) * ck;
+      e.v += k * t_pow(k - 1) * ck;
+      e.a += k * (k - 1) * t_pow(k - 2) * ck;
+      e.jerk += k * (k - 1) * (k - 2) * t_pow(k - 3) * ck;
+    }
+    try {  // nothing may leave an OpenMP region: rethrown below, the first in sample order
+      e.cost = sample_cost(p, e.v, e.a);
+    } catch (...) {
+      failures[size_t(n)] = std::current_exception();
+    }
+  }
+  for (const auto& failure : failures) {
+    if (failure) std::rethrow_exception(failure);
+  }
   for (size_t i = 0; i < durations.size(); ++i) {
     const double T = durations[i];
     total += config_.weight_time * T;
     d_durations[i] += config_.weight_time;
-    const auto& c = spline.coefficients(i);
     for (int j = 0; j <= samples; ++j) {
-      // Trapezoid rule over the piece: sample j at t = (j / K) T, weight (T / K) w_j.
+      // Weight (T / K) w_j.
       const double fraction = double(j) / samples, t = fraction * T;
       const double w = (j == 0 || j == samples) ? 0.5 : 1.0;
       const TimePowers t_pow(t);
-      Eigen::Vector3d p = Eigen::Vector3d::Zero(), v = p, a = p, jerk = p;
-      for (int k = 0; k < 6; ++k) {
-        const Eigen::Vector3d ck = c.row(k).transpose();
-        p += t_pow(k) * ck;
-        v += k * t_pow(k - 1) * ck;
-        a += k * (k - 1) * t_pow(k - 2) * ck;
-        jerk += k * (k - 1) * (k - 2) * t_pow(k - 3) * ck;
-      }
-      const SampleCost s = sample_cost(p, v, a);
+      const Evaluated& e = evaluated[i * size_t(per_piece) + size_t(j)];
+      const SampleCost& s = e.cost;
       const double dt = T / samples;
       total += w * dt * s.value;
       for (int k = 0; k < 6; ++k) {
@@ -170,7 +200,7 @@ double TrajectoryObjective::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* 
       }
       // T moves both the sample's time (t = fraction T) and its weight (dt = T / K).
       d_durations[i] += w * s.value / samples +
-                        w * dt * fraction * (s.d_position.dot(v) + s.d_velocity.dot(a) + s.d_acceleration.dot(jerk));
+                        w * dt * fraction * (s.d_position.dot(e.v) + s.d_velocity.dot(e.a) + s.d_acceleration.dot(e.jerk));
     }
   }
   if (gradient) {
