@@ -13,13 +13,14 @@ find_package(geometry_msgs REQUIRED)
 find_package(nav_msgs REQUIRED)
 find_package(sensor_msgs REQUIRED)
 find_package(rosgraph_msgs REQUIRED)
+find_package(OpenMP REQUIRED)  # gcc's libgomp: the LiDAR's rays on all cores
 
 # The simulator's models: no DDS.
 add_library(rtgnav_sim SHARED src/heightfield_ray_caster.cpp src/lidar.cpp src/power_sensor.cpp src/rover_kinematics.cpp)
 add_library(rtgnav_sim::rtgnav_sim ALIAS rtgnav_sim)
 target_include_directories(rtgnav_sim PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
-target_link_libraries(rtgnav_sim PUBLIC rtgnav_terrain::rtgnav_terrain rtgnav_power::rtgnav_power)
+target_link_libraries(rtgnav_sim PUBLIC rtgnav_terrain::rtgnav_terrain rtgnav_power::rtgnav_power PRIVATE OpenMP::OpenMP_CXX)
 
 add_library(rtgnav_sim_components SHARED src/terrain_sim_component.cpp)
 target_link_libraries(rtgnav_sim_components PUBLIC rtgnav_sim rtgnav_core::rtgnav_core rtgnav_msgs::rtgnav_msgs

@@ -35,9 +35,18 @@ std::vector<LidarPoint> Lidar::scan(const Eigen::Vector3d& position, const Eigen
   std::vector<LidarPoint> points;
   points.reserve(directions_.size() / 2);
   const Eigen::Matrix3d rotation = orientation.toRotationMatrix();
+  // The rays are independent: cast on all cores (OpenMP); the noise is drawn after, in beam
+  // order, so a scan is the same to the bit on any number of threads.
+  std::vector<double> ranges(directions_.size());
+  const long beams = long(directions_.size());
+  // Chunks of 256 beams dealt in turn: beams are ordered by channel, and the downward
+  // channels (which hit the ground) cost most; halves would leave one thread all of them.
+#pragma omp parallel for schedule(static, 256)
+  for (long i = 0; i < beams; ++i) ranges[size_t(i)] = cast(position, rotation * directions_[size_t(i)]);
   std::normal_distribution<double> noise(0.0, std::max(parameters_.noise_m, 0.0));
-  for (const Eigen::Vector3d& beam : directions_) {
-    const double range = cast(position, rotation * beam);
+  for (size_t i = 0; i < directions_.size(); ++i) {
+    const Eigen::Vector3d& beam = directions_[i];
+    const double range = ranges[i];
     if (range < 0) continue;
     const double measured = (noise_rng && parameters_.noise_m > 0) ? range + noise(*noise_rng) : range;
     const Eigen::Vector3d p = measured * beam;
