@@ -31,11 +31,13 @@ TEST(PowerBudgetComponent, CountsAnEpisodeOverTheCapAndKeepsTheBattery) {
   ComponentFixture fixture(kComponent);
   auto& status = fixture.record<PowerStatus>("/power/status");
   // 150 W, then 230 W from 1.1 s to 2.0 s, then 150 W; a sample every 0.1 s until 3.0 s.
+  rtgnav::Time last_sent;
   fixture.publish_every<PowerSample>("/power/measured", 100ms,
                                      std::function<std::optional<PowerSample>(size_t)>([&](size_t i) {
                                        if (i >= 30) return std::optional<PowerSample>();
                                        const double consumed = (i >= 10 && i < 20) ? 230.0 : 150.0;
-                                       return std::optional<PowerSample>(sample(fixture.now(), consumed, 200.0));
+                                       last_sent = fixture.now();
+                                       return std::optional<PowerSample>(sample(last_sent, consumed, 200.0));
                                      }));
   ASSERT_TRUE(status.wait_until([](const PowerStatus& s) { return s.over_limit(); }, 2s));
   EXPECT_EQ(status.last()->state(), rtgnav_msgs::msg::PowerStatus_Constants::STATE_OVER_LIMIT);
@@ -52,6 +54,8 @@ TEST(PowerBudgetComponent, CountsAnEpisodeOverTheCapAndKeepsTheBattery) {
   EXPECT_DOUBLE_EQ(last.motion_budget_w(), 100.0);
   EXPECT_TRUE(std::isnan(last.planned_consumed_w())) << "no trajectory yet";
   EXPECT_FALSE(last.nominal_fallback());
+  EXPECT_EQ(rtgnav::Time(last.consumed_stamp()), last_sent) << "consumed_w's own sample time, for the NMPC's bias";
+  EXPECT_GT(rtgnav::Time(last.header().stamp()), last_sent) << "published later than the sample";
 }
 
 TEST(PowerBudgetComponent, RequestsAHoldAtTheReserveAndFallsBackWhenSamplesStop) {
