@@ -15,8 +15,8 @@ constexpr double kInfinity = 2e19;  // beyond Ipopt's nlp_upper_bound_inf
 // Step k's power and its derivatives in z = (v_j, v_j', omega_j, omega_j'), j the input
 // of step k and j' of step k-1 (-1: the input applied last, a constant), at the step's end
 // (speeds U_j) or its start (speeds U_j'): the accelerations change at step boundaries, so
-// the start of a step, at the previous speeds, can draw more than its end — a turn that
-// stops slowing while the rover speeds up, say. Power rows hold at both ends.
+// the start of a step, at the previous speeds, can draw more than its end — a step easing
+// off a climb, say, whose start is the faster end. Power rows hold at both ends.
 struct NmpcProblem::StepPower {
   double value_w = 0;
   Eigen::Vector4d gradient = Eigen::Vector4d::Zero();

@@ -187,7 +187,7 @@ class PlannerComponent : public Node {
   // are replanned (the baseline ignores the cap by design).
   bool over_the_cap() {
     if (mode_ == planner::PlannerMode::Baseline) return false;
-    const terrain::SurfaceMapper mapper(*map_, {power_.rover.footprint_length_m, power_.rover.footprint_width_m, 5, 7});
+    const terrain::SurfaceMapper mapper = mapper_on(*map_);
     const auto dense = planner::evaluate_trajectory(*active_, mapper, power_, 1.0 / power_sample_period_s_);
     const double now_s = planned_time_s();
     for (const auto& sample : dense.samples) {
@@ -229,7 +229,7 @@ class PlannerComponent : public Node {
     try {
       const std::shared_ptr<const terrain::TerrainGrid> map = map_;  // alive for the mapper's references
       const terrain::TerrainGrid& grid = *map;
-      const terrain::SurfaceMapper mapper(grid, {power_.rover.footprint_length_m, power_.rover.footprint_width_m, 5, 7});
+      const terrain::SurfaceMapper mapper = mapper_on(grid);
       planner::PlanRequest request;
       if (active_ && tracking_error_m() <= replan_tracking_error_m_) {
         // The rover follows the active trajectory: start from its state now, so the new
@@ -301,6 +301,10 @@ class PlannerComponent : public Node {
   }
 
   double cap_w() const { return power_.nominal_limit_w() + power_.battery.max_discharge_w; }
+  // The rover's footprint on a map (the grid must outlive the mapper).
+  terrain::SurfaceMapper mapper_on(const terrain::TerrainGrid& grid) const {
+    return terrain::SurfaceMapper(grid, {power_.rover.footprint_length_m, power_.rover.footprint_width_m, 5, 7});
+  }
 
   power::PowerConfig power_, planning_power_;
   planner::PlannerMode mode_ = planner::PlannerMode::Energy;
@@ -311,8 +315,7 @@ class PlannerComponent : public Node {
   Time active_start_;
   bool has_goal_ = false, holding_ = false;
   std::shared_ptr<const terrain::TerrainGrid> map_;
-  std::unique_ptr<const terrain::TerrainGrid> planned_clearance_;
-  double active_limit_w_ = 0;  // the cap the active trajectory was planned under  // of the map the active trajectory was planned on
+  std::unique_ptr<const terrain::TerrainGrid> planned_clearance_;  // of the map the active trajectory was planned on
   std::shared_ptr<const nav_msgs::msg::Odometry> odom_;
   geometry_msgs::msg::PoseStamped goal_;
   bool pending_goal_ = false;
