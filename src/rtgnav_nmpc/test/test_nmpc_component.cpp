@@ -5,9 +5,12 @@
 
 #include "geometry_msgs/msg/twist.hpp"
 #include "nav_msgs/msg/odometry.hpp"
+#include "rtgnav_msgs/msg/power_status.hpp"
 #include "rtgnav_msgs/msg/spline_trajectory.hpp"
 #include "rtgnav_msgs/msg/tracking_status.hpp"
 #include "rtgnav_planner/trajectory_message.hpp"
+#include "rtgnav_power/motion_power.hpp"
+#include "rtgnav_power/power_config.hpp"
 #include "rtgnav_testing/component_fixture.hpp"
 
 using namespace std::chrono_literals;
@@ -105,6 +108,45 @@ TEST(NmpcTrackerComponent, BadOdometryAndBadTrajectoriesStopTheRoverWithAWarning
   fixture.advance(200ms);
   ASSERT_TRUE(status.wait_until([](const auto& s) { return s.warning().find("refused trajectory 5") != std::string::npos; }, 1s));
   EXPECT_NE(status.last()->warning().find("coefficients"), std::string::npos) << status.last()->warning();
+}
+
+// The power-aware bias pairs each /power/status with the odometry of its sample's instant
+// (consumed_stamp): the first pairing sets the bias to measured minus the model at that
+// state; a sample without odometry of its own instant teaches nothing.
+TEST(NmpcTrackerComponent, PowerAwareBiasPairsThePowerWithTheOdometryOfItsInstant) {
+  ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", {.parameters = {{"mode", std::string("power_aware")}}});
+  auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
+  auto odometry = [&](double v_m_s) {
+    nav_msgs::msg::Odometry odom = at(0, 0);
+    odom.header().stamp(fixture.now().to_msg());
+    odom.twist().twist().linear().x(v_m_s);
+    return odom;
+  };
+  fixture.publish("/odom", odometry(0.5), rtgnav::SensorDataQoS());
+  fixture.advance(10ms);
+  const rtgnav::Time steady = fixture.now();  // 0.5 m/s, not accelerating
+  fixture.publish("/odom", odometry(0.5), rtgnav::SensorDataQoS());
+  fixture.advance(10ms);
+  fixture.publish("/odom", odometry(0.7), rtgnav::SensorDataQoS());  // 20 m/s^2: a very different state
+  fixture.advance(10ms);
+  auto power = [](rtgnav::Time sampled) {
+    rtgnav_msgs::msg::PowerStatus message;
+    message.limit_w(200.0);
+    message.consumed_w(180.0);
+    message.consumed_stamp(sampled.to_msg());
+    return message;
+  };
+  fixture.publish("/power/status", power(steady + rtgnav::Duration::from_seconds(0.005)), rtgnav::QoS(10));
+  fixture.advance(100ms);
+  ASSERT_TRUE(status.last());
+  EXPECT_EQ(status.last()->power_bias_w(), 0.0) << "no odometry at that instant: no bias";
+  fixture.publish("/power/status", power(steady), rtgnav::QoS(10));
+  fixture.advance(100ms);
+  const rtgnav::power::PowerConfig rover;  // the component's default: the paper's rover
+  rtgnav::power::MotionState state;
+  state.xdot_m_s = 0.5;
+  const double model_w = rtgnav::power::motion_power(rover.rover, state, rover.options).consumed.value_w;
+  EXPECT_NEAR(status.last()->power_bias_w(), 180.0 - model_w, 1e-9);
 }
 
 }  // namespace
