@@ -85,29 +85,24 @@ TEST(NmpcTrackerComponent, BadOdometryAndBadTrajectoriesStopTheRoverWithAWarning
   EXPECT_EQ(cmd.last()->linear().x(), 0.0);
 
   fixture.publish("/odom", at(0, 0), rtgnav::SensorDataQoS());
-  // Over before it arrived: refused.
-  fixture.publish("/trajectory", straight(fixture.now() - rtgnav::Duration::from_seconds(100), 2),
-                  rtgnav::TransientLocalQoS(1));
-  fixture.advance(200ms);
-  ASSERT_TRUE(status.wait_until([](const auto& s) { return s.warning().find("refused trajectory 2") != std::string::npos; }, 1s));
-  EXPECT_NE(status.last()->warning().find("ended"), std::string::npos) << status.last()->warning();
-  EXPECT_EQ(status.last()->source(), Tracking::SOURCE_SAFE_STOP);
-  EXPECT_EQ(cmd.last()->linear().x(), 0.0);
-
+  // Each refused with a warning naming it and why, and a zero command.
+  auto expect_refused = [&](const rtgnav_msgs::msg::SplineTrajectory& message, const std::string& why) {
+    fixture.publish("/trajectory", message, rtgnav::TransientLocalQoS(1));
+    fixture.advance(200ms);
+    const std::string refused = "refused trajectory " + std::to_string(message.trajectory_id());
+    ASSERT_TRUE(status.wait_until([&](const auto& s) { return s.warning().find(refused) != std::string::npos; }, 1s))
+        << refused;
+    EXPECT_NE(status.last()->warning().find(why), std::string::npos) << status.last()->warning();
+    EXPECT_EQ(status.last()->source(), Tracking::SOURCE_SAFE_STOP);
+    EXPECT_EQ(cmd.last()->linear().x(), 0.0);
+  };
+  expect_refused(straight(fixture.now() - rtgnav::Duration::from_seconds(100), 2), "ended");  // over before it arrived
   auto empty = straight(fixture.now(), 4);
   empty.piece_durations_s().clear();
-  fixture.publish("/trajectory", empty, rtgnav::TransientLocalQoS(1));
-  fixture.advance(200ms);
-  ASSERT_TRUE(status.wait_until([](const auto& s) { return s.warning().find("refused trajectory 4") != std::string::npos; }, 1s));
-  EXPECT_NE(status.last()->warning().find("no pieces"), std::string::npos) << status.last()->warning();
-  EXPECT_EQ(cmd.last()->linear().x(), 0.0);
-
+  expect_refused(empty, "no pieces");
   auto truncated = straight(fixture.now(), 5);
   truncated.coefficients_y().pop_back();
-  fixture.publish("/trajectory", truncated, rtgnav::TransientLocalQoS(1));
-  fixture.advance(200ms);
-  ASSERT_TRUE(status.wait_until([](const auto& s) { return s.warning().find("refused trajectory 5") != std::string::npos; }, 1s));
-  EXPECT_NE(status.last()->warning().find("coefficients"), std::string::npos) << status.last()->warning();
+  expect_refused(truncated, "coefficients");
 }
 
 // The power-aware bias pairs each /power/status with the odometry of its sample's instant

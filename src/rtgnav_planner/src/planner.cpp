@@ -26,7 +26,7 @@ const char* to_string(PlannerMode mode) {
 
 Plan plan_trajectory(const terrain::TerrainGrid& map, const terrain::SurfaceMapper& terrain,
                      const power::PowerConfig& power, const PlanRequest& request, PlannerMode mode,
-                     const PlannerConfig& config) {
+                     const PlannerConfig& config, const terrain::TerrainGrid* given_clearance) {
   const auto started = std::chrono::steady_clock::now();
   const double limit = power.nominal_limit_w() + power.battery.max_discharge_w;
   if (limit < power.rover.base_load.total_w()) {
@@ -36,7 +36,8 @@ Plan plan_trajectory(const terrain::TerrainGrid& map, const terrain::SurfaceMapp
   Plan plan;
   plan.mode = mode;
   plan.power_limit_w = limit;
-  const terrain::TerrainGrid clearance = clearance_map(map);
+  const terrain::TerrainGrid computed = given_clearance ? terrain::TerrainGrid() : clearance_map(map);
+  const terrain::TerrainGrid& clearance = given_clearance ? *given_clearance : computed;
   PathSearchConfig search = config.search;
   search.inflation_m = 0.5 * power.rover.footprint_width_m;
   plan.path = search_path(map, power.rover, request.start_pose.head<2>(), request.goal_pose.head<2>(), search, &clearance);

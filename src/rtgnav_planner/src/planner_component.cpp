@@ -8,7 +8,6 @@
 // requested it publishes a waiting trajectory at the current pose.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <memory>
 #include <optional>
 
@@ -20,6 +19,7 @@
 #include "rtgnav_msgs/msg/power_status.hpp"
 #include "rtgnav_msgs/msg/spline_trajectory.hpp"
 #include "rtgnav_msgs/msg/terrain_map.hpp"
+#include "rtgnav_planner/corridor_check.hpp"
 #include "rtgnav_planner/distance_field.hpp"
 #include "rtgnav_planner/planner.hpp"
 #include "rtgnav_planner/trajectory_message.hpp"
@@ -83,9 +83,11 @@ class PlannerComponent : public Node {
     status_publisher_ = create_publisher<rtgnav_msgs::msg::PlannerStatus>("~/status", TransientLocalQoS(1));
     map_subscription_ = create_subscription<rtgnav_msgs::msg::TerrainMap>(
         "/terrain/map", TransientLocalQoS(1), [this](std::shared_ptr<const rtgnav_msgs::msg::TerrainMap> map) {
-          // Converted once here: the corridor check and every plan on it share the grid.
+          // Converted once here, with its clearance map: the corridor check and every plan on it share them.
           try {
-            map_ = std::make_shared<const terrain::TerrainGrid>(grid_from(*map));
+            auto grid = std::make_shared<const terrain::TerrainGrid>(grid_from(*map));
+            map_clearance_ = std::make_shared<const terrain::TerrainGrid>(planner::clearance_map(*grid));
+            map_ = std::move(grid);
           } catch (const std::exception& error) {  // the last good map stays
             publish_status(Status::STATE_FAILED, std::string("bad terrain map: ") + error.what());
             return;
@@ -159,27 +161,16 @@ class PlannerComponent : public Node {
   }
 
   // Does the new map put an obstacle within half the rover's width of what is left to drive?
-  // A new map blocks the trajectory where it puts an obstacle within half the rover's width
-  // of the rest of it, closer by more than a cell than on the map it was planned on: a
-  // trajectory that already passed that close (the clearance term is a soft penalty) is no
-  // reason to replan, or every map would trigger one.
+  // planner::first_newly_blocked on the active trajectory's rest.
   bool corridor_blocked() {
-    const terrain::TerrainGrid& grid = *map_;
-    if (!grid.has_layer("traversability")) return false;
-    const terrain::TerrainGrid clearance = planner::clearance_map(grid);
-    for (double t = planned_time_s(); t <= active_->duration(); t += 0.25) {
-      const Eigen::Vector3d p = active_->position(t);
-      if (!grid.contains(p.x(), p.y())) continue;
-      const double now_m = clearance.height(p.x(), p.y());
-      const double planned_m =  // no traversability when planned: no obstacle was known
-          planned_clearance_ ? planned_clearance_->height(p.x(), p.y()) : std::numeric_limits<double>::infinity();
-      if (now_m < 0.5 * power_.rover.footprint_width_m && now_m < planned_m - grid.resolution_m()) {
-        RTGNAV_INFO(get_logger(), "replanning: the new map blocks the trajectory at (%.1f, %.1f) m: clearance %.2f m, "
-                    "%.2f m when planned", p.x(), p.y(), now_m, planned_m);
-        return true;
-      }
+    const auto blocked = planner::first_newly_blocked(*active_, planned_time_s(), *map_clearance_, *planned_clearance_,
+                                                      0.5 * power_.rover.footprint_width_m, map_->resolution_m());
+    if (blocked) {
+      RTGNAV_INFO(get_logger(), "replanning: the new map blocks the trajectory at (%.1f, %.1f) m: clearance %.2f m, "
+                  "%.2f m when planned", blocked->position_m.x(), blocked->position_m.y(), blocked->clearance_m,
+                  blocked->planned_clearance_m);
     }
-    return false;
+    return blocked.has_value();
   }
 
   // On a new map the rest of the trajectory may draw more than the cap where the map it was
@@ -228,6 +219,7 @@ class PlannerComponent : public Node {
     pending_goal_ = false;
     try {
       const std::shared_ptr<const terrain::TerrainGrid> map = map_;  // alive for the mapper's references
+      const std::shared_ptr<const terrain::TerrainGrid> clearance = map_clearance_;
       const terrain::TerrainGrid& grid = *map;
       const terrain::SurfaceMapper mapper = mapper_on(grid);
       planner::PlanRequest request;
@@ -247,13 +239,12 @@ class PlannerComponent : public Node {
                                   odom_->twist().twist().angular().z()};
       }
       request.goal_pose = {goal_.pose().position().x(), goal_.pose().position().y(), yaw_of(goal_.pose().orientation())};
-      const planner::Plan plan = planner::plan_trajectory(grid, mapper, planning_power_, request, mode_, config_);
+      const planner::Plan plan = planner::plan_trajectory(grid, mapper, planning_power_, request, mode_, config_,
+                                                          clearance.get());
       publish_plan(plan, mapper);
       active_ = plan.trajectory;
       active_start_ = now();
-      planned_clearance_ = grid.has_layer("traversability")
-                               ? std::make_unique<const terrain::TerrainGrid>(planner::clearance_map(grid))
-                               : nullptr;
+      planned_clearance_ = clearance;
       publish_status(Status::STATE_PLANNED, "", &plan);
       RTGNAV_INFO(get_logger(), "planned %.1f m in %.0f ms: %.1f s, peak %.1f W of %.1f W", plan.length_m,
                   plan.planning_time_ms, plan.duration_s, plan.planned_peak_w, plan.power_limit_w);
@@ -315,7 +306,8 @@ class PlannerComponent : public Node {
   Time active_start_;
   bool has_goal_ = false, holding_ = false;
   std::shared_ptr<const terrain::TerrainGrid> map_;
-  std::unique_ptr<const terrain::TerrainGrid> planned_clearance_;  // of the map the active trajectory was planned on
+  std::shared_ptr<const terrain::TerrainGrid> map_clearance_;      // planner::clearance_map(*map_), once per map
+  std::shared_ptr<const terrain::TerrainGrid> planned_clearance_;  // of the map the active trajectory was planned on
   std::shared_ptr<const nav_msgs::msg::Odometry> odom_;
   geometry_msgs::msg::PoseStamped goal_;
   bool pending_goal_ = false;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "rtgnav_planner/corridor_check.hpp"
 #include "rtgnav_planner/distance_field.hpp"
 #include "rtgnav_planner/path_search.hpp"
 #include "rtgnav_planner/quintic_spline.hpp"
@@ -223,6 +224,30 @@ TEST(ClearanceMap, EuclideanDistanceToTheNearestObstacle) {
   terrain::TerrainGrid open = terrain::TerrainGrid::covering({0, 0}, {5, 5}, 0.5);
   open.add_layer("traversability", 1.0f);
   EXPECT_FLOAT_EQ(planner::clearance_map(open, 3.0).height(2, 2), 3.0f) << "no obstacle: the cap";
+}
+
+TEST(CorridorCheck, OnlyAnObstacleThatCameCloserBlocks) {
+  // A straight drive along y = 5 from x = 1 to x = 19, past a rock 0.8 m off the line at
+  // x = 6: inside the 1 m half width, but already there when the trajectory was planned.
+  BoundaryState<3> start, end;
+  start.position = {1.0, 5.0, 0.0};
+  end.position = {19.0, 5.0, 0.0};
+  const auto drive = QuinticSpline<3>::minimum_jerk(start, end, {}, {20.0});
+  terrain::TerrainGrid planned = terrain::TerrainGrid::covering({0, 0}, {20, 10}, 0.1);
+  planned.add_layer("traversability", 1.0f)(58, 60) = 0.0f;  // (6.0, 5.8)
+  const auto planned_clearance = planner::clearance_map(planned);
+  EXPECT_FALSE(planner::first_newly_blocked(drive, 0, planned_clearance, planned_clearance, 1.0, 0.1))
+      << "the same map again: no replan";
+  // A new rock 0.3 m off the line at x = 12 blocks; the old one still does not.
+  terrain::TerrainGrid seen = planned;
+  seen.layer("traversability")(53, 120) = 0.0f;  // (12.0, 5.3)
+  const auto blocked = planner::first_newly_blocked(drive, 0, planner::clearance_map(seen), planned_clearance, 1.0, 0.1);
+  ASSERT_TRUE(blocked);
+  EXPECT_NEAR(blocked->position_m.x(), 12.0, 1.0);
+  EXPECT_LT(blocked->clearance_m, 1.0);
+  EXPECT_GT(blocked->planned_clearance_m, blocked->clearance_m + 0.1);
+  // Past the new rock already: nothing ahead blocks.
+  EXPECT_FALSE(planner::first_newly_blocked(drive, 16.0, planner::clearance_map(seen), planned_clearance, 1.0, 0.1));
 }
 
 TEST(PathSearch, ResampledWaypointsAreEvenlySpaced) {

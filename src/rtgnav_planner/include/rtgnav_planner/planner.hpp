@@ -57,8 +57,9 @@ struct Plan {
 };
 
 // Throws PlanningError naming the cause (see search_path), or for a cap below the base load.
+// `clearance`: planner::clearance_map(map) when the caller already has it (else computed).
 Plan plan_trajectory(const terrain::TerrainGrid& map, const terrain::SurfaceMapper& terrain,
                      const power::PowerConfig& power, const PlanRequest& request, PlannerMode mode,
-                     const PlannerConfig& config = {});
+                     const PlannerConfig& config = {}, const terrain::TerrainGrid* clearance = nullptr);
 
 }  // namespace rtgnav::planner
