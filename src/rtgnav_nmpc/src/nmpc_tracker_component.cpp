@@ -63,7 +63,7 @@ class NmpcTrackerComponent : public Node {
     config.nmpc.a_max_m_s2 = limits.a_lon_max_m_s2;
     stale_after_s_ = declare_parameter<double>("stale_trajectory_s", 1.0);
     controller_ = std::make_unique<nmpc::NmpcController>(config, power_);
-    controller_->set_power_limit(power_.nominal_limit_w() + power_.battery.max_discharge_w);  // until /power/status
+    controller_->set_power_limit(power_.cap_w());  // until /power/status
     mode_ = config.nmpc.power_aware ? Tracking::MODE_POWER_AWARE : Tracking::MODE_PAPER;
 
     cmd_publisher_ = create_publisher<geometry_msgs::msg::Twist>("/cmd_vel", QoS(10));

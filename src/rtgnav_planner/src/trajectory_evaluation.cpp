@@ -75,7 +75,7 @@ double power_limited_speed(const power::RoverParameters& rover, double phi_rad, 
 
 double power_limited_minimum_time(const std::vector<Eigen::Vector2d>& path, const terrain::SurfaceMapper& terrain,
                                   const power::PowerConfig& power, double step_m) {
-  const double limit = power.nominal_limit_w() + power.battery.max_discharge_w;
+  const double limit = power.cap_w();
   double total_s = 0;
   for (size_t i = 1; i < path.size(); ++i) {
     const Eigen::Vector2d segment = path[i] - path[i - 1];

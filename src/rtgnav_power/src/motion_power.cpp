@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rtgnav_power/smooth_penalty.hpp"
+
 namespace rtgnav::power {
 namespace {
 
@@ -112,11 +114,10 @@ MotionPower motion_power(const RoverParameters& rover, const MotionState& s, con
   rot.gradient.xi_rad = rot.value_w * 2.0 * sin_xi / cos_xi;
   if (!options.yaw_braking_credit) {
     // softplus: smooth to every order (an optimiser's Newton steps stall on a kink or a
-    // jump in curvature), above max(P_rot, 0) by at most blend ln 2.
-    const double blend = options.yaw_braking_blend_w, x = rot.value_w / blend;
-    const double kept = blend * (std::max(x, 0.0) + std::log1p(std::exp(-std::abs(x))));
-    const double slope = x >= 0 ? 1.0 / (1.0 + std::exp(-x)) : std::exp(x) / (1.0 + std::exp(x));
-    rot.value_w = kept;
+    // jump in curvature), above max(P_rot, 0) by at most blend ln 2; blend <= 0: the kink.
+    const double blend = options.yaw_braking_blend_w;
+    const double slope = blend > 0.0 ? logistic(rot.value_w / blend) : (rot.value_w > 0.0 ? 1.0 : 0.0);
+    rot.value_w = blend > 0.0 ? softplus(rot.value_w, 1.0 / blend) : std::max(rot.value_w, 0.0);
     rot.gradient = scaled(rot.gradient, slope);
   }
 

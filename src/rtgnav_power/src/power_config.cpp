@@ -170,7 +170,7 @@ void PowerConfig::validate() const {
   rover.validate();
   battery.validate();
   const double base = rover.base_load.total_w();
-  const double cap = nominal_limit_w() + battery.max_discharge_w;
+  const double cap = cap_w();
   if (cap < base) {
     throw std::invalid_argument("power: the cap " + std::to_string(cap) + " W (" +
                                 (sources.limit_w ? std::string("limit_w") : std::string("rtg_w + solar_w")) +

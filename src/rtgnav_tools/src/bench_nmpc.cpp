@@ -38,7 +38,7 @@ HorizonResult track(int horizon, bool power_aware, const nmpc::TrackingReference
   config.nmpc.control_horizon = horizon / 2;
   config.nmpc.power_aware = power_aware;
   nmpc::NmpcController controller(config, power);
-  controller.set_power_limit(power.nominal_limit_w() + power.battery.max_discharge_w);  // as nmpc_tracker, until /power/status
+  controller.set_power_limit(power.cap_w());  // as nmpc_tracker, until /power/status
   const nmpc::ReferencePoint start = reference.at(0);
   sim::RoverKinematics rover(mapper, {}, start.pose.x(), start.pose.y(), start.pose.z());
   const auto angles = nmpc::angles_on(mapper);

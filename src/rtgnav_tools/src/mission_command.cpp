@@ -32,7 +32,7 @@ void write_series(const std::string& path, const MissionLog& log, const terrain:
   out << "t,x,y,yaw,pitch,v_body,x_ref,y_ref,yaw_ref,v_ref,lateral_error_m,speed_error_m_s,planned_power_w,"
          "measured_power_w,cap_w,soc,tracker_source,power_bias_w,commanded_speed_m_s\n";
   std::map<const TrackedTrajectory*, planner::TrajectoryEvaluation> planned;  // 100 Hz, once per trajectory
-  const double cap_w = power.nominal_limit_w() + power.battery.max_discharge_w;
+  const double cap_w = power.cap_w();
   size_t power_index = 0, battery_index = 0, tracker_index = 0;
   for (const auto& odom : log.odometry) {
     while (power_index + 1 < log.power.size() && log.power[power_index + 1].t_s <= odom.t_s) ++power_index;

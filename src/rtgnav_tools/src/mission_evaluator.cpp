@@ -44,7 +44,7 @@ MissionMetrics evaluate_mission(const MissionLog& log, const terrain::SurfaceMap
   MissionMetrics m;
   m.reached_goal = log.ending == MissionEnding::ReachedGoal;
   m.ending = to_string(log.ending);
-  m.power_limit_w = power.nominal_limit_w() + power.battery.max_discharge_w;
+  m.power_limit_w = power.cap_w();
   m.sim_time_s = log.goal_time_s;
   m.wall_time_s = log.wall_time_s;
   const double end_s = log.goal_time_s;

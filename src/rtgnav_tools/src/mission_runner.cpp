@@ -166,7 +166,7 @@ MissionLog run_mission(const std::string& scenario_path, const ScenarioWorld& wo
       const double soc = log.battery.empty() ? 1.0 : log.battery.back().soc;
       std::fprintf(stderr, "\r%s: t %6.1f s, %6.1f m to go, %6.1f W of %5.1f W, soc %5.1f %%, %zu replans   ",
                    planner::to_string(mode), now_s, distance, power_w,
-                   world.power.nominal_limit_w() + world.power.battery.max_discharge_w, 100 * soc,
+                   world.power.cap_w(), 100 * soc,
                    log.trajectories.empty() ? 0 : log.trajectories.size() - 1);
     }
     if (distance <= world.goal_tolerance_m && std::abs(last.v_body_m_s) < 0.05) {

@@ -27,6 +27,9 @@ struct PowerConfig {
 
   // The nominal instantaneous cap: limit_w, else RTG + solar at mission start, panels up.
   double nominal_limit_w() const;
+  // The instantaneous cap planners and controllers keep under: the nominal limit plus the
+  // battery's allowed discharge.
+  double cap_w() const { return nominal_limit_w() + battery.max_discharge_w; }
   // Physical ranges of every part, and a cap that covers the base load (a rover whose
   // base load exceeds its supply could not even stand still). Throws std::invalid_argument.
   void validate() const;
