@@ -28,7 +28,7 @@ Plan plan_trajectory(const terrain::TerrainGrid& map, const terrain::SurfaceMapp
                      const power::PowerConfig& power, const PlanRequest& request, PlannerMode mode,
                      const PlannerConfig& config, const terrain::TerrainGrid* given_clearance) {
   const auto started = std::chrono::steady_clock::now();
-  const double limit = power.nominal_limit_w() + power.battery.max_discharge_w;
+  const double limit = power.cap_w();
   if (limit < power.rover.base_load.total_w()) {
     throw PlanningError("the cap " + std::to_string(limit) + " W is below the base load " +
                         std::to_string(power.rover.base_load.total_w()) + " W: the rover cannot move");
@@ -53,7 +53,8 @@ Plan plan_trajectory(const terrain::TerrainGrid& map, const terrain::SurfaceMapp
       const Eigen::Vector2d d = points[i] - points[i - 1];
       steepest = std::max(steepest, terrain.pose(points[i].x(), points[i].y(), std::atan2(d.y(), d.x())).pitch_rad);
     }
-    model.rover.limits.v_max_m_s = std::max(0.05, power_limited_speed(power.rover, steepest, limit, power.options));
+    const double aim_w = limit - optimizer.cap_headroom_w;
+    model.rover.limits.v_max_m_s = std::max(0.05, power_limited_speed(power.rover, steepest, aim_w, power.options));
   }
 
   // Waypoints along the path with headings along it; durations at the power-limited speed.
@@ -80,7 +81,8 @@ Plan plan_trajectory(const terrain::TerrainGrid& map, const terrain::SurfaceMapp
   auto dense = evaluate_trajectory(result.optimized.trajectory, terrain, power, 100.0);
   // speedcap: the steady speed ignores what accelerating costs; lower v_max until the
   // plan itself fits (that is what makes it the naive *safe* planner).
-  for (int round = 0; mode == PlannerMode::SpeedCap && dense.profile.max_excess_w > 0 && round < 20; ++round) {
+  for (int round = 0; mode == PlannerMode::SpeedCap && excess_over_cap(dense.profile, optimizer.cap_headroom_w) > 0 &&
+                      round < 20; ++round) {
     model.rover.limits.v_max_m_s *= 0.95;
     for (double& duration : problem.durations) duration /= 0.95;
     result = optimize_within_power_limit(problem, terrain, model, optimizer);

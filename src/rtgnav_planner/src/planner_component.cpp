@@ -51,20 +51,6 @@ terrain::TerrainGrid grid_from(const rtgnav_msgs::msg::TerrainMap& message) {
   return grid;
 }
 
-// The power system as the planner plans with it: `headroom_w` less than it delivers, so
-// plans made on a perceived map (whose slopes differ from the ground's by a few tenths of a
-// degree) keep under the real cap; and the replan check on each new map has that much
-// hysteresis.
-power::PowerConfig with_headroom(power::PowerConfig power, double headroom_w) {
-  if (!(headroom_w >= 0)) throw std::invalid_argument("power_headroom_w: must be >= 0 W, not " + std::to_string(headroom_w));
-  if (power.sources.limit_w) {
-    *power.sources.limit_w -= headroom_w;
-  } else {
-    power.sources.rtg.power_w -= headroom_w;  // constant, whatever the sun does
-  }
-  return power;
-}
-
 class PlannerComponent : public Node {
  public:
   explicit PlannerComponent(const NodeOptions& options) : Node("planner", options) {
@@ -76,7 +62,11 @@ class PlannerComponent : public Node {
     power_sample_period_s_ = declare_parameter<double>("power_sample_period_s", 0.1);
     replan_tracking_error_m_ = declare_parameter<double>("replan_tracking_error_m", 1.0);
     replan_min_interval_s_ = declare_parameter<double>("replan_min_interval_s", 1.0);
-    planning_power_ = with_headroom(power_, declare_parameter<double>("power_headroom_w", 1.0));
+    // Plans keep this far under the cap: the perceived map's slopes are not the ground's.
+    config_.optimizer.cap_headroom_w = declare_parameter<double>("power_headroom_w", 1.0);
+    if (!(config_.optimizer.cap_headroom_w >= 0)) {
+      throw std::invalid_argument("planner: parameter 'power_headroom_w' must be >= 0 W");
+    }
 
     trajectory_publisher_ = create_publisher<rtgnav_msgs::msg::SplineTrajectory>("/trajectory", TransientLocalQoS(1));
     path_publisher_ = create_publisher<nav_msgs::msg::Path>("/plan", TransientLocalQoS(1));
@@ -182,9 +172,9 @@ class PlannerComponent : public Node {
     const auto dense = planner::evaluate_trajectory(*active_, mapper, power_, 1.0 / power_sample_period_s_);
     const double now_s = planned_time_s();
     for (const auto& sample : dense.samples) {
-      if (sample.t_s >= now_s && sample.p_cons_w > cap_w()) {
+      if (sample.t_s >= now_s && sample.p_cons_w > power_.cap_w()) {
         RTGNAV_INFO(get_logger(), "replanning: on the new map the trajectory draws %.1f W at (%.1f, %.1f) m, over the "
-                    "cap %.1f W", sample.p_cons_w, sample.x_m, sample.y_m, cap_w());
+                    "cap %.1f W", sample.p_cons_w, sample.x_m, sample.y_m, power_.cap_w());
         return true;
       }
     }
@@ -204,7 +194,7 @@ class PlannerComponent : public Node {
     planner::append_pieces(*message, planner::QuinticSpline<3>::at_rest(here, 3600.0), {true});  // until released
     message->power_sample_period_s(power_sample_period_s_);
     message->planned_power_w().push_back(power_.rover.base_load.total_w());
-    message->power_limit_w(power_.nominal_limit_w());
+    message->power_limit_w(power_.cap_w());
     trajectory_publisher_->publish(std::move(message));
     active_.reset();
     publish_status(Status::STATE_WAITING, "holding: power_budget asks to recharge");
@@ -239,7 +229,7 @@ class PlannerComponent : public Node {
                                   odom_->twist().twist().angular().z()};
       }
       request.goal_pose = {goal_.pose().position().x(), goal_.pose().position().y(), yaw_of(goal_.pose().orientation())};
-      const planner::Plan plan = planner::plan_trajectory(grid, mapper, planning_power_, request, mode_, config_,
+      const planner::Plan plan = planner::plan_trajectory(grid, mapper, power_, request, mode_, config_,
                                                           clearance.get());
       publish_plan(plan, mapper);
       active_ = plan.trajectory;
@@ -268,7 +258,7 @@ class PlannerComponent : public Node {
     const auto dense = planner::evaluate_trajectory(plan.trajectory, mapper, power_, 1.0 / power_sample_period_s_);
     message->power_sample_period_s(power_sample_period_s_);
     for (const auto& sample : dense.samples) message->planned_power_w().push_back(sample.p_cons_w);
-    message->power_limit_w(cap_w());  // the rover's, not the lower one planned under
+    message->power_limit_w(plan.power_limit_w);
     message->planned_peak_power_w(plan.planned_peak_w);
     message->planned_energy_wh(plan.energy_wh);
     message->planning_time_s(plan.planning_time_ms / 1000);
@@ -291,13 +281,12 @@ class PlannerComponent : public Node {
     path_publisher_->publish(std::move(path));
   }
 
-  double cap_w() const { return power_.nominal_limit_w() + power_.battery.max_discharge_w; }
   // The rover's footprint on a map (the grid must outlive the mapper).
   terrain::SurfaceMapper mapper_on(const terrain::TerrainGrid& grid) const {
     return terrain::SurfaceMapper(grid, {power_.rover.footprint_length_m, power_.rover.footprint_width_m, 5, 7});
   }
 
-  power::PowerConfig power_, planning_power_;
+  power::PowerConfig power_;
   planner::PlannerMode mode_ = planner::PlannerMode::Energy;
   planner::PlannerConfig config_;
   double power_sample_period_s_ = 0.1;

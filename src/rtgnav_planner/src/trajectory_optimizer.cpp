@@ -37,7 +37,15 @@ struct TimePowers {
 TrajectoryObjective::TrajectoryObjective(const TrajectoryProblem& problem, const terrain::SurfaceMapper& terrain,
                                          const power::PowerConfig& power, const OptimizerConfig& config)
     : problem_(problem), terrain_(terrain), power_(power), config_(config),
-      power_limit_w_(power.nominal_limit_w() + power.battery.max_discharge_w - config.power_margin_w) {}
+      power_limit_w_(power.cap_w() - config.cap_headroom_w - config.power_margin_w) {}
+
+double excess_over_cap(const power::PowerProfile& profile, double headroom_w) {
+  double excess = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < profile.consumed_w.size(); ++i) {
+    excess = std::max(excess, profile.consumed_w[i] - (profile.limit_w[i] - headroom_w));
+  }
+  return excess;
+}
 
 Eigen::VectorXd TrajectoryObjective::pack(const std::vector<Eigen::Vector3d>& waypoints,
                                           const std::vector<double>& durations) const {
@@ -294,7 +302,7 @@ CappedTrajectory optimize_within_power_limit(const TrajectoryProblem& problem, c
                                              const power::PowerConfig& power, OptimizerConfig config, int max_rounds,
                                              double rate_hz) {
   CappedTrajectory result;
-  result.power_limit_w = power.nominal_limit_w() + power.battery.max_discharge_w;
+  result.power_limit_w = power.cap_w();
   // The cap is P_avail plus the allowed discharge, as if the battery were always above its
   // reserve: whether it is, the energy budget decides (waiting segments), not the cap.
   power::PowerConfig capped = power;
@@ -308,7 +316,7 @@ CappedTrajectory optimize_within_power_limit(const TrajectoryProblem& problem, c
     const auto dense = evaluate_trajectory(result.optimized.trajectory, terrain, capped, rate_hz);
     result.dense_peak_w = dense.profile.peak_consumed_w;
     result.margin_w = config.power_margin_w;
-    const double excess = dense.profile.max_excess_w;
+    const double excess = excess_over_cap(dense.profile, config.cap_headroom_w);
     if (excess <= 0 || !config.power_term) {
       result.within_cap = excess <= 0;
       return result;

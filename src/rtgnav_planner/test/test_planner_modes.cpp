@@ -19,7 +19,7 @@ struct Wait {
 std::vector<Wait> waits_of(const planner::Plan& plan) {
   std::vector<Wait> waits;
   EXPECT_EQ(plan.piece_is_wait.size(), plan.trajectory.pieces());
-  double t = 0;
+  double t = 0, driving_s = 0;
   for (size_t i = 0; i < plan.trajectory.pieces() && i < plan.piece_is_wait.size(); ++i) {
     const double duration = plan.trajectory.durations()[i];
     if (plan.piece_is_wait[i]) {
@@ -31,13 +31,15 @@ std::vector<Wait> waits_of(const planner::Plan& plan) {
       }
       std::printf("waits %.1f s at x = %.2f m from t = %.1f s\n", duration, where.x(), t);
       waits.push_back({where, t, duration});
+    } else {
+      driving_s += duration;
     }
     t += duration;
   }
   double total_s = 0;
   for (const Wait& wait : waits) total_s += wait.duration_s;
   EXPECT_NEAR(total_s, plan.wait_s, 1e-9);
-  EXPECT_NEAR(plan.duration_s + plan.wait_s, plan.trajectory.duration(), 1e-9);
+  EXPECT_NEAR(plan.duration_s, driving_s, 1e-9) << "duration_s is the driving pieces' time";
   return waits;
 }
 
@@ -121,9 +123,7 @@ TEST(PlannerModes, WaitsToRechargeWhenTheBatteryCannotCoverTheClimb) {
   EXPECT_GT(plan.planned_peak_w, 150.0) << "the battery's allowance is used";
   EXPECT_LE(plan.planned_peak_w, 210.0);
   EXPECT_GE(plan.min_soc, 0.2) << "above the reserve all the way";
-  // The flat stretch charges the battery (driving takes less than 150 W there): the
-  // wait belongs at the foot of the climb, within one waypoint spacing of it.
-  auto waits = waits_of(plan);
+  auto waits = waits_of(plan);  // at the start: the charge falls from there
   ASSERT_EQ(waits.size(), 1u);
   EXPECT_GT(waits[0].duration_s, 0.0);
   EXPECT_EQ(waits[0].start_s, 0.0);

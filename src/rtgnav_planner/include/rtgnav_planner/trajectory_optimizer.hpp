@@ -17,6 +17,7 @@
 
 #include "rtgnav_planner/quintic_spline.hpp"
 #include "rtgnav_power/power_config.hpp"
+#include "rtgnav_power/power_profile.hpp"
 #include "rtgnav_terrain/surface_pose.hpp"
 
 namespace rtgnav::planner {
@@ -35,6 +36,8 @@ struct OptimizerConfig {
   double weight_power = 10.0;           // w_E
   double power_kappa = 1.0;             // softplus sharpness [1/W]
   double power_margin_w = 0.0;          // the cap used: P_limit - margin (the exactness loop raises it)
+  double cap_headroom_w = 0.0;          // plans keep this far under the cap, dense check included (a
+                                        // perceived map's slopes are not the ground's)
   int samples_per_piece = 16;
   int max_iterations = 300;
   // The minimiser of the penalised objective: liblbfgs (the default: measured faster at
@@ -43,6 +46,9 @@ struct OptimizerConfig {
   enum class Solver { Lbfgs, Ipopt } solver = Solver::Lbfgs;
 };
 OptimizerConfig::Solver parse_solver(const std::string& text);  // 'lbfgs' or 'ipopt'
+
+// The most P_cons rises above the cap less `headroom_w` over a dense profile; <= 0: within.
+double excess_over_cap(const power::PowerProfile& profile, double headroom_w);
 
 struct TrajectoryProblem {
   BoundaryState<3> start, end;           // (x, y, psi) with derivatives
