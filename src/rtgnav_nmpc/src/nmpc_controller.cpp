@@ -11,16 +11,6 @@
 
 namespace rtgnav::nmpc {
 
-const char* to_string(CommandSource source) {
-  switch (source) {
-    case CommandSource::Solved: return "solved";
-    case CommandSource::Fallback: return "fallback";
-    case CommandSource::SafeStop: return "safe_stop";
-    case CommandSource::Arrived: return "arrived";
-  }
-  return "?";
-}
-
 TerrainAnglesAt angles_on(const terrain::SurfaceMapper& mapper) {
   return [&mapper](const Eigen::Vector3d& pose) {
     const terrain::SurfacePose surface = mapper.pose(pose.x(), pose.y(), pose.z());
@@ -65,7 +55,6 @@ NmpcController::NmpcController(const ControllerConfig& config, const power::Powe
 
 NmpcController::~NmpcController() = default;
 
-NmpcProblem& NmpcController::problem() { return *solver_->problem; }
 
 void NmpcController::reset() {
   have_solution_ = false;
@@ -76,6 +65,9 @@ void NmpcController::reset() {
 void NmpcController::add_power_measurement(double measured_w, const power::MotionState& measured_state) {
   double model_w;
   try {
+    // The bias is taken against the world's model (the paper's, with the yaw braking
+    // credit), not the rows' bound: against the bound a slowing turn would read as a
+    // negative bias and hand the credit back to the rows through it.
     model_w = power::motion_power(power_.rover, measured_state, power_.options).consumed.value_w;
   } catch (const std::invalid_argument&) {
     return;  // a state the model rejects (non-finite, vertical) teaches nothing

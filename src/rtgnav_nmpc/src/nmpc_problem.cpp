@@ -389,10 +389,9 @@ bool NmpcProblem::intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Num
   return std::chrono::steady_clock::now() < deadline_;
 }
 
-void NmpcProblem::finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number* z_L,
+void NmpcProblem::finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L,
                                     const Number* z_U, Index m, const Number*, const Number* lambda, Number,
                                     const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
-  status_ = status;
   solution_ = Eigen::Map<const Eigen::VectorXd>(x, n);
   z_lower_ = Eigen::Map<const Eigen::VectorXd>(z_L, n);
   z_upper_ = Eigen::Map<const Eigen::VectorXd>(z_U, n);

@@ -124,19 +124,20 @@ TEST(NmpcTrackerComponent, PowerAwareBiasPairsThePowerWithTheOdometryOfItsInstan
   fixture.advance(10ms);
   fixture.publish("/odom", odometry(0.7), rtgnav::SensorDataQoS());  // 20 m/s^2: a very different state
   fixture.advance(10ms);
-  auto power = [](rtgnav::Time sampled) {
+  auto power = [](rtgnav::Time sampled, double consumed_w) {
     rtgnav_msgs::msg::PowerStatus message;
     message.limit_w(200.0);
-    message.consumed_w(180.0);
+    message.consumed_w(consumed_w);
     message.consumed_stamp(sampled.to_msg());
     return message;
   };
-  fixture.publish("/power/status", power(steady + rtgnav::Duration::from_seconds(0.005)), rtgnav::QoS(10));
+  // 400 W at an instant without odometry: were it paired with any state, the filter would
+  // mix it into the bias below.
+  fixture.publish("/power/status", power(steady + rtgnav::Duration::from_seconds(0.005), 400.0), rtgnav::QoS(10));
+  fixture.advance(100ms);
+  fixture.publish("/power/status", power(steady, 180.0), rtgnav::QoS(10));
   fixture.advance(100ms);
   ASSERT_TRUE(status.last());
-  EXPECT_EQ(status.last()->power_bias_w(), 0.0) << "no odometry at that instant: no bias";
-  fixture.publish("/power/status", power(steady), rtgnav::QoS(10));
-  fixture.advance(100ms);
   const rtgnav::power::PowerConfig rover;  // the component's default: the paper's rover
   rtgnav::power::MotionState state;
   state.xdot_m_s = 0.5;

@@ -155,11 +155,9 @@ TEST(NmpcProblem, PowerRowsHoldAtBothEndsOfAStep) {
   EXPECT_GT(problem.step_power_w(x.data(), 1, true), problem.step_power_w(x.data(), 1, false));
   // Both kinds of row are in g, in the rows power_row() names.
   std::vector<double> g(size_t(problem.constraints()));
-  problem.set_start(x, Eigen::VectorXd::Zero(x.size()), Eigen::VectorXd::Zero(x.size()),
-                    Eigen::VectorXd::Zero(problem.constraints()));
   ASSERT_TRUE(problem.eval_g(problem.variables(), x.data(), true, problem.constraints(), g.data()));
-  EXPECT_DOUBLE_EQ(g[size_t(problem.power_row(1, true))], problem.step_power_w(x.data(), 1, true));
-  EXPECT_DOUBLE_EQ(g[size_t(problem.power_row(3, false))], problem.step_power_w(x.data(), 3, false));
+  EXPECT_NEAR(g[size_t(problem.power_row(1, true))], model(0.85, a1, 0.75, wd1), 1e-9);
+  EXPECT_NEAR(g[size_t(problem.power_row(3, false))], model(0.845, 0, 0.70, 0), 1e-9);
 }
 
 TEST(NmpcProblem, BadHorizonsAreErrors) {

@@ -44,7 +44,6 @@ enum class CommandSource {
   SafeStop,        // braking to a stop: too many failures, bad input or no trajectory
   Arrived,         // at the goal: zero
 };
-const char* to_string(CommandSource source);
 
 struct ControlOutput {
   double v_m_s = 0, omega_rad_s = 0;            // projected (the NMPC's input)
@@ -83,7 +82,6 @@ class NmpcController {
 
   const ControllerConfig& config() const { return config_; }
   const Eigen::Vector2d& last_input() const { return last_input_; }
-  NmpcProblem& problem();  // for tests: the TNLP behind step()
 
  private:
   struct Solver;

@@ -69,7 +69,6 @@ class NmpcProblem : public Ipopt::TNLP {
   NmpcProblem(const NmpcConfig& config, const power::PowerConfig& power);
 
   void set_inputs(const NmpcInputs& inputs) { inputs_ = inputs; }
-  const NmpcInputs& inputs() const { return inputs_; }
   // Starting point for the next solve: primal x, bound multipliers, constraint multipliers.
   void set_start(const Eigen::VectorXd& x, const Eigen::VectorXd& z_lower, const Eigen::VectorXd& z_upper,
                  const Eigen::VectorXd& lambda);
@@ -80,7 +79,6 @@ class NmpcProblem : public Ipopt::TNLP {
   const Eigen::VectorXd& solution_z_lower() const { return z_lower_; }
   const Eigen::VectorXd& solution_z_upper() const { return z_upper_; }
   const Eigen::VectorXd& solution_lambda() const { return lambda_; }
-  Ipopt::SolverReturn solution_status() const { return status_; }
 
   int variables() const { return 3 * config_.prediction_horizon + 2 * config_.control_horizon; }
   int constraints() const;
@@ -131,7 +129,6 @@ class NmpcProblem : public Ipopt::TNLP {
   NmpcInputs inputs_;
   Eigen::VectorXd start_x_, start_z_lower_, start_z_upper_, start_lambda_;
   Eigen::VectorXd solution_, z_lower_, z_upper_, lambda_;
-  Ipopt::SolverReturn status_ = Ipopt::UNASSIGNED;
   std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
   std::map<std::pair<int, int>, int> hessian_slots_;  // (row, col) -> index into values
   std::vector<int> hessian_slot_of_visit_;            // visit_hessian's n-th contribution -> its slot

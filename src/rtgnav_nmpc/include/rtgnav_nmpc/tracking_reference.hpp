@@ -27,7 +27,6 @@ class SplineReference : public TrackingReference {
   explicit SplineReference(planner::QuinticSpline<3> spline) : spline_(std::move(spline)) {}
   ReferencePoint at(double t_s) const override;
   double duration_s() const override { return spline_.duration(); }
-  const planner::QuinticSpline<3>& spline() const { return spline_; }
 
  private:
   planner::QuinticSpline<3> spline_;
