@@ -21,7 +21,8 @@ power:
 sim:
   # 32 channels x 512 azimuths at 2 Hz: at <= 1 m/s the rover moves 0.5 m between turns, so
   # each cell within the 20 m range is seen ~40 times. 32 x 1024 at 10 Hz (the sim's
-  # default) costs ~5x the CPU for the same table (README: "The mission").
+  # default) runs 2.3x slower here, and its table differs a little (2.7x against 6.2x real time, README:
+  # "The mission").
   lidar: {channels: 32, horizontal_samples: 512, rate_hz: 2.0}
 mission:
   start: {x_m: 4.0, y_m: 15.0, yaw_rad: 0.0}

@@ -119,6 +119,7 @@ ScenarioWorld load_scenario_world(const std::string& path) {
         read.number(m, "prior_map_resolution_m", "mission.prior_map_resolution_m", world.prior_map_resolution_m);
   }
   const YAML::Node nmpc = root["nmpc"];
+  if (nmpc) read.allow_only(nmpc, "nmpc", {"power_aware"});
   if (nmpc && nmpc["power_aware"]) {
     try {
       world.power_aware_tracking = nmpc["power_aware"].as<bool>();

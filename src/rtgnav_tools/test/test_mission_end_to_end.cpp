@@ -107,10 +107,13 @@ TEST(MissionEndToEnd, BadScenariosAreRefusedBeforeTheSimulationStarts) {
   EXPECT_EQ(mission_command(options), 1);
   options.scenario = variant("goal_off_map.yaml", "goal: {x_m: 24.0", "goal: {x_m: 240.0");
   EXPECT_EQ(mission_command(options), 1);
+  options.scenario = variant("nmpc_typo.yaml", "  power_aware: true", "  power_awre: true");
+  EXPECT_EQ(mission_command(options), 1);
   const std::string errors = testing::internal::GetCapturedStderr();
   EXPECT_NE(errors.find("time_limit_s"), std::string::npos) << errors;
   EXPECT_NE(errors.find("cannot read the scenario file"), std::string::npos) << errors;
   EXPECT_NE(errors.find("mission.goal"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("power_awre"), std::string::npos) << errors;
 }
 
 }  // namespace
