@@ -1,6 +1,8 @@
 // The mission evaluator on synthetic logs with known answers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "mission_evaluator.hpp"
@@ -71,8 +73,15 @@ TEST(MissionEvaluator, PeakPowerCountsOnlyWhileATrajectoryIsTracked) {
   const auto fast = planner::evaluate_trajectory(log.trajectories[0].spline, truth, power);
   const auto slow = planner::evaluate_trajectory(log.trajectories[1].spline, truth, power);
   ASSERT_GT(fast.profile.peak_consumed_w, 200.0);
+  double fast_first_second_w = 0;  // what the rover tracked of the fast plan
+  for (const auto& sample : fast.samples) {
+    if (sample.t_s <= 1.0 + 1e-9) fast_first_second_w = std::max(fast_first_second_w, sample.p_cons_w);
+  }
+  // Both windows count: the fast plan's first second (it draws more then than the slow
+  // plan ever does) and all of the slow one; not the fast plan's later peak.
+  ASSERT_GT(fast_first_second_w, slow.profile.peak_consumed_w);
+  EXPECT_NEAR(m.p_pmax_w, std::max(fast_first_second_w, slow.profile.peak_consumed_w), 1e-9);
   EXPECT_LT(m.p_pmax_w, fast.profile.peak_consumed_w) << "the fast plan's peak came after it was replaced";
-  EXPECT_GE(m.p_pmax_w, slow.profile.peak_consumed_w - 1e-9);
   EXPECT_EQ(m.replans, 1);
 }
 
