@@ -121,15 +121,15 @@ class NmpcTrackerComponent : public Node {
     state.omega_rad_s = omega;
     state.phi_rad = here.angles.pitch_rad;
     state.xi_rad = here.angles.attitude_rad;
-    if (odom_) {
-      const double dt = (Time(odom->header().stamp()) - Time(odom_->header().stamp())).seconds();
-      if (dt > 1e-4 && measured_state_) {  // accelerations by differences of consecutive odometry
-        state.xddot_m_s2 = (state.xdot_m_s - measured_state_->xdot_m_s) / dt;
-        state.yddot_m_s2 = (state.ydot_m_s - measured_state_->ydot_m_s) / dt;
-        state.omegadot_rad_s2 = (omega - measured_state_->omega_rad_s) / dt;
+    if (!measured_history_.empty()) {
+      const MotionSample& before = measured_history_.back();
+      const double dt = (Time(odom->header().stamp()) - before.stamp).seconds();
+      if (dt > 1e-4) {  // accelerations by differences of consecutive odometry
+        state.xddot_m_s2 = (state.xdot_m_s - before.state.xdot_m_s) / dt;
+        state.yddot_m_s2 = (state.ydot_m_s - before.state.ydot_m_s) / dt;
+        state.omegadot_rad_s2 = (omega - before.state.omega_rad_s) / dt;
       }
     }
-    measured_state_ = state;
     measured_history_.push_back({Time(odom->header().stamp()), state});
     if (measured_history_.size() > kMeasuredHistory) measured_history_.pop_front();
     odom_ = std::move(odom);
@@ -203,7 +203,6 @@ class NmpcTrackerComponent : public Node {
   uint32_t trajectory_id_ = 0;
   std::string refusal_, last_warning_;
   std::shared_ptr<const nav_msgs::msg::Odometry> odom_;
-  std::optional<power::MotionState> measured_state_;
   std::deque<MotionSample> measured_history_;  // recent measured states by odometry stamp
   std::shared_ptr<Publisher<geometry_msgs::msg::Twist>> cmd_publisher_;
   std::shared_ptr<Publisher<rtgnav_msgs::msg::TrackingStatus>> status_publisher_;
