@@ -8,6 +8,7 @@
 
 #include "geometry_msgs/msg/pose_stamped.hpp"
 #include "nav_msgs/msg/odometry.hpp"
+#include "planner_map.hpp"
 #include "rtgnav_core/component.hpp"
 #include "rtgnav_core/executor.hpp"
 #include "rtgnav_msgs/msg/planner_status.hpp"
@@ -29,18 +30,8 @@ namespace {
 // sampled every resolution_m, as a 16-bit heightmap for perception's prior.* parameters.
 std::vector<Parameter> prior_map(const ScenarioWorld& world, const std::string& work_dir) {
   if (world.prior_map_resolution_m <= 0) return {};
-  const terrain::TerrainGrid& truth = world.terrain.grid;
-  terrain::TerrainGrid coarse = terrain::TerrainGrid::covering(truth.origin_m(), truth.size_m(), world.prior_map_resolution_m);
-  float lowest = INFINITY, highest = -INFINITY;
-  for (size_t row = 0; row < coarse.rows(); ++row) {
-    for (size_t col = 0; col < coarse.cols(); ++col) {
-      const Eigen::Vector2d p = coarse.node_position(col, row);
-      const float h = float(truth.height(p.x(), p.y()));
-      coarse.height_at_node(col, row) = h;
-      lowest = std::min(lowest, h);
-      highest = std::max(highest, h);
-    }
-  }
+  const terrain::TerrainGrid coarse = resampled(world.terrain.grid, world.prior_map_resolution_m);
+  const float lowest = coarse.elevation().minCoeff(), highest = coarse.elevation().maxCoeff();
   const terrain::HeightmapScale scale{std::max(0.01, double(highest - lowest)), double(lowest)};
   const std::string path = work_dir + "/rtgnav_prior_" + world.name + ".png";
   terrain::save_heightmap(coarse, path, scale);
