@@ -78,6 +78,21 @@ geometry_msgs::msg::PoseStamped goal(double x, double y) {
   return pose;
 }
 
+// The component on an open map, the rover at (4, 4), a goal at (16, 4): planned once.
+struct PlannedOnOpenGround {
+  ComponentFixture fixture{"rtgnav_planner::PlannerComponent"};
+  rtgnav_testing::Recorder<rtgnav_msgs::msg::SplineTrajectory>& trajectory =
+      fixture.record<rtgnav_msgs::msg::SplineTrajectory>("/trajectory", rtgnav::TransientLocalQoS(1));
+  rtgnav_testing::Recorder<rtgnav_msgs::msg::PlannerStatus>& status =
+      fixture.record<rtgnav_msgs::msg::PlannerStatus>("/planner/status", rtgnav::TransientLocalQoS(1));
+  const rtgnav_msgs::msg::TerrainMap open = open_map();
+  PlannedOnOpenGround() {
+    fixture.publish("/terrain/map", open, rtgnav::TransientLocalQoS(1));
+    fixture.publish("/odom", at(4, 4), rtgnav::SensorDataQoS());
+    fixture.publish("/goal_pose", goal(16, 4), rtgnav::TransientLocalQoS(1));
+  }
+};
+
 TEST(PlannerComponent, PlansAroundTheWallAndPublishesTrajectoryPathAndStatus) {
   ComponentFixture fixture("rtgnav_planner::PlannerComponent");
   auto& trajectory = fixture.record<rtgnav_msgs::msg::SplineTrajectory>("/trajectory", rtgnav::TransientLocalQoS(1));
@@ -123,13 +138,8 @@ TEST(PlannerComponent, AGoalInAnObstacleIsAFailureWithItsReasonAndNoTrajectory) 
 }
 
 TEST(PlannerComponent, AMalformedMapIsAFailureAndTheLastGoodMapStays) {
-  ComponentFixture fixture("rtgnav_planner::PlannerComponent");
-  auto& trajectory = fixture.record<rtgnav_msgs::msg::SplineTrajectory>("/trajectory", rtgnav::TransientLocalQoS(1));
-  auto& status = fixture.record<rtgnav_msgs::msg::PlannerStatus>("/planner/status", rtgnav::TransientLocalQoS(1));
-  const auto open = open_map();
-  fixture.publish("/terrain/map", open, rtgnav::TransientLocalQoS(1));
-  fixture.publish("/odom", at(4, 4), rtgnav::SensorDataQoS());
-  fixture.publish("/goal_pose", goal(16, 4), rtgnav::TransientLocalQoS(1));
+  PlannedOnOpenGround planned;
+  auto& [fixture, trajectory, status, open] = planned;
   ASSERT_TRUE(trajectory.wait_for(1, 2s));
   auto truncated = open;
   truncated.layers()[1].data().pop_back();
@@ -145,13 +155,8 @@ TEST(PlannerComponent, AMalformedMapIsAFailureAndTheLastGoodMapStays) {
 }
 
 TEST(PlannerComponent, ReplansForANewObstacleAndHoldsWhenPowerBudgetAsks) {
-  ComponentFixture fixture("rtgnav_planner::PlannerComponent");
-  auto& trajectory = fixture.record<rtgnav_msgs::msg::SplineTrajectory>("/trajectory", rtgnav::TransientLocalQoS(1));
-  auto& status = fixture.record<rtgnav_msgs::msg::PlannerStatus>("/planner/status", rtgnav::TransientLocalQoS(1));
-  const auto open = open_map();
-  fixture.publish("/terrain/map", open, rtgnav::TransientLocalQoS(1));
-  fixture.publish("/odom", at(4, 4), rtgnav::SensorDataQoS());
-  fixture.publish("/goal_pose", goal(16, 4), rtgnav::TransientLocalQoS(1));
+  PlannedOnOpenGround planned;
+  auto& [fixture, trajectory, status, open] = planned;
   ASSERT_TRUE(trajectory.wait_for(1, 2s));
   const uint32_t first = trajectory.last()->trajectory_id();
   fixture.advance(1s);  // replans for map changes come at most once a second
