@@ -44,3 +44,18 @@ add_executable(test_interfaces
 target_include_directories(test_interfaces PRIVATE interfaces)
 target_link_libraries(test_interfaces PRIVATE ${interface_targets} GTest::gtest_main)
 gtest_discover_tests(test_interfaces DISCOVERY_MODE PRE_TEST)
+
+# The generic codec reads the installed .msg files: every interface package's prefix.
+find_package(rtgnav_core REQUIRED)
+set(interface_prefixes)
+foreach(pkg IN LISTS interface_packages)
+  get_filename_component(prefix "${${pkg}_DIR}/../../.." ABSOLUTE)
+  list(APPEND interface_prefixes "${prefix}")
+endforeach()
+list(JOIN interface_prefixes ":" interface_path)
+add_executable(test_message_yaml_all_types
+  interfaces/test_message_yaml_all_types.cpp "${CMAKE_CURRENT_BINARY_DIR}/all_interface_types.cpp")
+target_include_directories(test_message_yaml_all_types PRIVATE interfaces)
+target_link_libraries(test_message_yaml_all_types PRIVATE ${interface_targets} rtgnav_core::rtgnav_core GTest::gtest_main)
+gtest_discover_tests(test_message_yaml_all_types DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "RTGNAV_INTERFACE_PATH=${interface_path}")

@@ -17,6 +17,7 @@
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>rmw_dds_common</test_depend>
   <test_depend>rtgnav_msgs</test_depend>
+  <test_depend>rtgnav_core</test_depend>
   <test_depend>libgtest-dev</test_depend>
 
   <export>

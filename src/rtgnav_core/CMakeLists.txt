@@ -21,8 +21,11 @@ add_library(rtgnav_core SHARED
   src/executor.cpp
   src/graph.cpp
   src/humble_discovery_info_type.cpp
+  src/install_prefixes.cpp
   src/intra_process.cpp
   src/logger.cpp
+  src/message_definition.cpp
+  src/message_yaml.cpp
   src/names.cpp
   src/node.cpp
   src/node_parameters.cpp
@@ -31,6 +34,7 @@ add_library(rtgnav_core SHARED
   src/publisher.cpp
   src/qos.cpp
   src/ros_args.cpp
+  src/serialized_message.cpp
   src/signal_handling.cpp
   src/subscription.cpp
   src/time_source.cpp
@@ -40,8 +44,8 @@ target_include_directories(rtgnav_core PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(rtgnav_core
   PUBLIC fastrtps fastcdr builtin_interfaces::builtin_interfaces rosgraph_msgs::rosgraph_msgs
-         rmw_dds_common::rmw_dds_common Threads::Threads
-  PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
+         rmw_dds_common::rmw_dds_common Threads::Threads yaml-cpp
+  PRIVATE ${CMAKE_DL_LIBS})
 
 include(cmake/rtgnav_components.cmake)
 

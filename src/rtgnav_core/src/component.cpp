@@ -2,12 +2,11 @@
 
 #include <dlfcn.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
 
+#include "install_prefixes.hpp"
 #include "rtgnav_core/executor.hpp"
 
 namespace rtgnav {
@@ -23,18 +22,7 @@ std::vector<std::string> split(const std::string& text, char separator) {
   return parts;
 }
 
-std::vector<std::string> search_prefixes() {
-  std::vector<std::string> prefixes;
-  std::set<std::string> seen;
-  for (const char* variable : {"RTGNAV_COMPONENT_PATH", "AMENT_PREFIX_PATH", "CMAKE_PREFIX_PATH"}) {
-    const char* value = std::getenv(variable);
-    if (value == nullptr) continue;
-    for (const auto& prefix : split(value, ':')) {
-      if (seen.insert(prefix).second) prefixes.push_back(prefix);
-    }
-  }
-  return prefixes;
-}
+std::vector<std::string> search_prefixes() { return install_prefixes("RTGNAV_COMPONENT_PATH"); }
 
 }  // namespace
 

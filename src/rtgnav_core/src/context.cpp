@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <typeinfo>
 
 #include "dds_guid.hpp"
 #include "rosgraph_msgs/msg/clock.hpp"
@@ -222,6 +223,18 @@ fdds::Topic* Context::topic_for(const std::string& fully_qualified_topic,
                                    ? fully_qualified_topic
                                    : "rt" + fully_qualified_topic;
   std::lock_guard<std::mutex> lock(topics_mutex_);
+  fdds::TypeSupport type(make_type());
+  const fdds::TypeSupport registered = participant_->find_type(dds_type_name);
+  if (registered.empty()) {
+    if (type.register_type(participant_) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      throw ContextError("cannot register type '" + dds_type_name + "'");
+    }
+  } else if (typeid(*registered.get()) != typeid(*type.get())) {
+    // One participant holds one type support per name: a generated and a generic
+    // (serialized) one would each read the other's samples as their own.
+    throw std::invalid_argument("type '" + ros_type_from_dds(dds_type_name) +
+                                "' is used both generated and generic (serialized) in this process");
+  }
   auto found = topics_.find(dds_name);
   if (found != topics_.end()) {
     if (found->second->get_type_name() != dds_type_name) {
@@ -230,12 +243,6 @@ fdds::Topic* Context::topic_for(const std::string& fully_qualified_topic,
                                   "' in this process, not '" + ros_type_from_dds(dds_type_name) + "'");
     }
     return found->second;
-  }
-  if (participant_->find_type(dds_type_name).empty()) {
-    fdds::TypeSupport type(make_type());
-    if (type.register_type(participant_) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      throw ContextError("cannot register type '" + dds_type_name + "'");
-    }
   }
   fdds::Topic* topic = participant_->create_topic(dds_name, dds_type_name, fdds::TOPIC_QOS_DEFAULT);
   if (topic == nullptr) throw ContextError("cannot create DDS topic '" + dds_name + "'");

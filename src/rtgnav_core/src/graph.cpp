@@ -49,6 +49,13 @@ std::string ros_type_from_dds(const std::string& dds_type) {
   return package_and_kind + "/" + dds_type.substr(at + marker.size(), dds_type.size() - at - marker.size() - 1);
 }
 
+std::string dds_type_from_ros(const std::string& ros_type) {
+  const size_t first = ros_type.find('/'), last = ros_type.rfind('/');
+  if (first == std::string::npos || first == last) return ros_type;
+  return ros_type.substr(0, first) + "::" + ros_type.substr(first + 1, last - first - 1) + "::dds_::" +
+         ros_type.substr(last + 1) + "_";
+}
+
 // The ros_discovery_info writer and reader of one Context.
 struct GraphCache::DiscoveryTopic : fdds::DataReaderListener {
   explicit DiscoveryTopic(GraphCache& graph) : graph(graph) {}

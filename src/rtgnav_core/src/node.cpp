@@ -154,6 +154,29 @@ std::vector<std::shared_ptr<Executable>> Node::get_executables() {
   return alive;
 }
 
+std::shared_ptr<GenericPublisher> Node::create_generic_publisher(const std::string& topic_name,
+                                                                 const std::string& type_name, const QoS& qos) {
+  const std::string resolved = resolve_topic_name(topic_name);
+  const std::string dds_type = dds_type_from_ros(type_name);
+  auto* topic = context_->topic_for(resolved, dds_type, [&] { return make_serialized_message_type(dds_type); });
+  auto publisher = std::make_shared<GenericPublisher>(context_, name_, resolved, dds_type, topic, qos,
+                                                      /*use_intra_process=*/false);
+  add_publisher(publisher);
+  return publisher;
+}
+
+std::shared_ptr<Subscription<SerializedMessage>> Node::create_generic_subscription(
+    const std::string& topic_name, const std::string& type_name, const QoS& qos,
+    std::function<void(std::shared_ptr<const SerializedMessage>)> callback, std::shared_ptr<CallbackGroup> group) {
+  const std::string resolved = resolve_topic_name(topic_name);
+  const std::string dds_type = dds_type_from_ros(type_name);
+  auto* topic = context_->topic_for(resolved, dds_type, [&] { return make_serialized_message_type(dds_type); });
+  auto subscription = std::make_shared<Subscription<SerializedMessage>>(
+      std::move(callback), context_, name_, resolved, dds_type, topic, qos, /*use_intra_process=*/false, waker_);
+  add_executable(subscription, std::move(group));
+  return subscription;
+}
+
 void Node::add_publisher(const std::shared_ptr<PublisherBase>& publisher) {
   std::lock_guard<std::mutex> lock(executables_mutex_);
   publishers_.push_back(publisher);

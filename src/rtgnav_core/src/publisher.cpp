@@ -108,6 +108,12 @@ void PublisherBase::publish_shared(const std::shared_ptr<const void>& message, c
 
 void PublisherBase::publish_serialized_only(const void* raw) { write_to_dds(raw); }
 
+bool PublisherBase::wait_for_acknowledgments(double timeout_s) {
+  if (writer_ == nullptr) return true;
+  const auto timeout = eprosima::fastrtps::Duration_t(timeout_s);
+  return writer_->wait_for_acknowledgments(timeout) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+}
+
 void PublisherBase::write_to_dds(const void* raw) {
   published_.fetch_add(1);
   if (!dds_write_needed()) return;

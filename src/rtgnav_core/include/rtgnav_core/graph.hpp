@@ -48,6 +48,8 @@ struct EndpointInfo {
 std::string ros_topic_from_dds(const std::string& dds_topic);
 // "pkg::msg::dds_::Name_" -> "pkg/msg/Name"; other names unchanged.
 std::string ros_type_from_dds(const std::string& dds_type);
+// "pkg/msg/Name" -> "pkg::msg::dds_::Name_" (as fastddsgen -typeros2 names it).
+std::string dds_type_from_ros(const std::string& ros_type);
 
 class GraphCache {
  public:

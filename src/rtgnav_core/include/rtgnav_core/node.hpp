@@ -18,6 +18,7 @@
 #include "rtgnav_core/node_parameters.hpp"
 #include "rtgnav_core/publisher.hpp"
 #include "rtgnav_core/qos.hpp"
+#include "rtgnav_core/serialized_message.hpp"
 #include "rtgnav_core/subscription.hpp"
 #include "rtgnav_core/timer.hpp"
 #include "rtgnav_core/type_support.hpp"
@@ -96,6 +97,16 @@ class Node : public std::enable_shared_from_this<Node> {
     add_executable(subscription, std::move(group));
     return subscription;
   }
+
+  // Endpoints for a type known only by name ("pkg/msg/Name"), carrying serialized bytes
+  // (rclcpp's generic publisher and subscription). They always go over DDS, never
+  // intra-process, and a process cannot use one type both generated and generic.
+  std::shared_ptr<GenericPublisher> create_generic_publisher(const std::string& topic_name,
+                                                             const std::string& type_name, const QoS& qos);
+  std::shared_ptr<Subscription<SerializedMessage>> create_generic_subscription(
+      const std::string& topic_name, const std::string& type_name, const QoS& qos,
+      std::function<void(std::shared_ptr<const SerializedMessage>)> callback,
+      std::shared_ptr<CallbackGroup> group = nullptr);
 
   // A timer on the steady clock (wall time, whatever use_sim_time says).
   std::shared_ptr<Timer> create_wall_timer(Duration period, std::function<void()> callback,

@@ -13,6 +13,7 @@
 #include "rtgnav_core/context.hpp"
 #include "rtgnav_core/graph.hpp"
 #include "rtgnav_core/qos.hpp"
+#include "rtgnav_core/serialized_message.hpp"
 
 namespace eprosima::fastdds::dds {
 class DataWriter;
@@ -33,6 +34,9 @@ class PublisherBase {
   const std::string& get_type_name() const { return type_name_; }  // ROS name: "std_msgs/msg/String"
   const QoS& get_qos() const { return qos_; }
   uint64_t published_count() const { return published_.load(); }
+  // Blocks until every matched reliable reader acknowledged what was written, or the
+  // timeout passes (false); `topic pub --once` waits so its one sample is not lost.
+  bool wait_for_acknowledgments(double timeout_s);
   const Gid& gid() const { return gid_; }
   // Subscriptions matched: other processes' (over DDS) plus this context's (intra-process).
   size_t get_subscription_count() const;
@@ -78,6 +82,13 @@ class Publisher : public PublisherBase {
   }
   void publish(std::unique_ptr<T> message) { publish(std::shared_ptr<const T>(std::move(message))); }
   void publish(const std::shared_ptr<const T>& message) { publish_shared(message, message.get()); }
+};
+
+// Publishes serialized bytes of a type known by name (Node::create_generic_publisher).
+class GenericPublisher : public PublisherBase {
+ public:
+  using PublisherBase::PublisherBase;
+  void publish(const SerializedMessage& message) { publish_serialized_only(&message); }
 };
 
 }  // namespace rtgnav
