@@ -59,3 +59,19 @@ target_include_directories(test_message_yaml_all_types PRIVATE interfaces)
 target_link_libraries(test_message_yaml_all_types PRIVATE ${interface_targets} rtgnav_core::rtgnav_core GTest::gtest_main)
 gtest_discover_tests(test_message_yaml_all_types DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "RTGNAV_INTERFACE_PATH=${interface_path}")
+
+# rtgnav topic / node against other processes: the talker and listener of rtgnav_core,
+# a bare Fast DDS participant, a composed mission (loopback only, a domain per test run).
+find_package(rtgnav_testing REQUIRED)
+find_program(RTGNAV_EXE rtgnav REQUIRED)
+get_filename_component(rtgnav_core_prefix "${rtgnav_core_DIR}/../../.." ABSOLUTE)
+add_executable(test_graph_tools tools/test_graph_tools.cpp)
+target_link_libraries(test_graph_tools PRIVATE rtgnav_core::rtgnav_core rtgnav_testing::rtgnav_testing
+  std_msgs::std_msgs GTest::gtest_main)
+target_compile_definitions(test_graph_tools PRIVATE
+  RTGNAV_EXE="${RTGNAV_EXE}"
+  RTGNAV_TALKER_EXE="${rtgnav_core_prefix}/lib/rtgnav_core/talker"
+  RTGNAV_LISTENER_EXE="${rtgnav_core_prefix}/lib/rtgnav_core/listener"
+  RTGNAV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config/scenarios")
+gtest_discover_tests(test_graph_tools DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "RTGNAV_INTERFACE_PATH=${interface_path};ROS_LOCALHOST_ONLY=1" TIMEOUT 120)

@@ -3,7 +3,7 @@
 <package format="3">
   <name>rtgnav_tests</name>
   <version>0.1.0</version>
-  <description>rtgnav's integration tests: what needs several packages or processes (wire format of every interface package, ...).</description>
+  <description>rtgnav's integration tests: what needs several packages or processes (wire format of every interface package, the generic message codec, the topic and node tools, ...).</description>
   <maintainer email="dev@rtgnav.invalid">rtgnav developers</maintainer>
   <license>Apache-2.0</license>
 
@@ -18,6 +18,8 @@
   <test_depend>rmw_dds_common</test_depend>
   <test_depend>rtgnav_msgs</test_depend>
   <test_depend>rtgnav_core</test_depend>
+  <test_depend>rtgnav_testing</test_depend>
+  <test_depend>rtgnav_tools</test_depend>
   <test_depend>libgtest-dev</test_depend>
 
   <export>

@@ -21,7 +21,7 @@ find_package(yaml-cpp REQUIRED)
 # The subcommands as a static library: the executable and the tests link the same code.
 add_library(rtgnav_tools_commands STATIC src/bench_perception.cpp src/bench_planner.cpp src/bench_nmpc.cpp
   src/plan_command.cpp src/planner_map.cpp src/scenario_world.cpp src/mission_command.cpp src/mission_runner.cpp
-  src/mission_evaluator.cpp src/report_command.cpp)
+  src/mission_evaluator.cpp src/report_command.cpp src/graph_session.cpp src/topic_command.cpp src/node_command.cpp)
 target_include_directories(rtgnav_tools_commands PUBLIC src)
 target_link_libraries(rtgnav_tools_commands PUBLIC rtgnav_perception::rtgnav_perception rtgnav_sim::rtgnav_sim
   rtgnav_terrain::rtgnav_terrain rtgnav_planner::rtgnav_planner rtgnav_power::rtgnav_power rtgnav_nmpc::rtgnav_nmpc

@@ -16,7 +16,9 @@ add_dependencies(test_core_nodes rtgnav_demo_components)
 
 # Across processes over DDS (loopback only).
 add_executable(test_core_dds test_dds.cpp test_humble_discovery_info.cpp)
-target_include_directories(test_core_dds PRIVATE ../src)  # internal headers under test
+# Internal headers under test, and rtgnav_testing's header-only process helpers (that
+# package is built after this one).
+target_include_directories(test_core_dds PRIVATE ../src ../../rtgnav_testing/include)
 target_link_libraries(test_core_dds PRIVATE rtgnav_core std_msgs::std_msgs GTest::gtest_main)
 target_compile_definitions(test_core_dds PRIVATE
   RTGNAV_TALKER_EXE="$<TARGET_FILE:talker>" RTGNAV_LISTENER_EXE="$<TARGET_FILE:listener>"

@@ -23,7 +23,7 @@
 #include "rtgnav_core/executor.hpp"
 #include "std_msgs/msg/StringPubSubTypes.h"
 #include "std_msgs/msg/string.hpp"
-#include "test_support.hpp"
+#include "rtgnav_testing/child_process.hpp"
 
 using namespace std::chrono_literals;
 using rtgnav_test::ChildProcess;

@@ -6,7 +6,7 @@
 
 #include "humble_discovery_info_type.hpp"
 #include "rtgnav_core/node.hpp"
-#include "test_support.hpp"
+#include "rtgnav_testing/child_process.hpp"
 
 namespace {
 

@@ -6,6 +6,9 @@
 //   rtgnav bench perception [--json] [--scans N]
 //   rtgnav bench planner [--json] [--trials N] [--solver lbfgs|ipopt]
 //   rtgnav bench nmpc [--json]
+//   rtgnav topic list [-t] | info NAME [-v] | echo NAME [TYPE] [--once] [--field a.b] | hz NAME | bw NAME
+//              | pub NAME TYPE 'yaml' [--rate R | --once]
+//   rtgnav node list [-a] | info NAME
 #include <CLI/CLI.hpp>
 
 #include "bench_nmpc.hpp"
@@ -13,7 +16,9 @@
 #include "report_command.hpp"
 #include "bench_perception.hpp"
 #include "bench_planner.hpp"
+#include "node_command.hpp"
 #include "plan_command.hpp"
+#include "topic_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"rtgnav: energy-aware navigation for planetary rovers"};
@@ -64,7 +69,74 @@ int main(int argc, char** argv) {
   auto* nmpc = bench->add_subcommand("nmpc", "NMPC solve times over a long closed loop (N_p = 20 and 40)");
   nmpc->add_flag("--json", json, "one JSON object");
 
+  rtgnav_tools::TopicOptions topic;
+  auto* topic_cmd = app.add_subcommand("topic", "topics on the ROS graph, as ros2 topic");
+  topic_cmd->require_subcommand(1);
+  topic_cmd->fallthrough();  // --spin-time after the verb too
+  topic_cmd->add_option("--spin-time", topic.spin_time_s, "seconds to wait for discovery first (default 1)")
+      ->check(CLI::NonNegativeNumber);
+  auto* topic_list = topic_cmd->add_subcommand("list", "the topics");
+  topic_list->add_flag("-t,--show-types", topic.show_types, "with their types");
+  auto* topic_info = topic_cmd->add_subcommand("info", "a topic's type, publishers and subscriptions");
+  topic_info->add_option("topic_name", topic.topic)->required();
+  topic_info->add_flag("-v,--verbose", topic.verbose, "each endpoint: node, GID, QoS");
+  auto* topic_echo = topic_cmd->add_subcommand("echo", "print a topic's messages as YAML");
+  topic_echo->add_option("topic_name", topic.topic)->required();
+  topic_echo->add_option("message_type", topic.type, "pkg/msg/Type (default: from the graph)");
+  topic_echo->add_flag("--once", topic.once, "print one message and exit");
+  topic_echo->add_option("--field", topic.field, "print only this field (a.b.c)");
+  topic_echo->add_option("--truncate-length", topic.truncate_length, "cut arrays and strings longer than this (128)");
+  topic_echo->add_flag("-f,--full-length", topic.full_length, "never cut arrays and strings");
+  topic_echo->add_option("--timeout", topic.timeout_s, "exit 1 if no message came in this many seconds")
+      ->check(CLI::NonNegativeNumber);
+  auto* topic_hz = topic_cmd->add_subcommand("hz", "a topic's message rate");
+  auto* topic_bw = topic_cmd->add_subcommand("bw", "a topic's bandwidth");
+  for (auto* verb : {topic_hz, topic_bw}) {
+    verb->add_option("topic_name", topic.topic)->required();
+    verb->add_option("message_type", topic.type, "pkg/msg/Type (default: from the graph)");
+    verb->add_option("--duration", topic.duration_s, "stop after this many seconds (default: Ctrl-C)")
+        ->check(CLI::NonNegativeNumber);
+    verb->add_option("--timeout", topic.timeout_s, "exit 1 if no message came in this many seconds")
+        ->check(CLI::NonNegativeNumber);
+  }
+  topic_hz->add_option("-w,--window", topic.window, "arrival times kept (10000)")->check(CLI::PositiveNumber);
+  auto* topic_pub = topic_cmd->add_subcommand("pub", "publish a message given as YAML");
+  topic_pub->add_option("topic_name", topic.topic)->required();
+  topic_pub->add_option("message_type", topic.type, "pkg/msg/Type")->required();
+  topic_pub->add_option("values", topic.values, "the message as YAML, e.g. '{data: hi}' (default: all defaults)");
+  topic_pub->add_option("-r,--rate", topic.rate_hz, "publishing rate in Hz (1)")->check(CLI::PositiveNumber);
+  topic_pub->add_flag("--once", topic.once, "publish one message and exit");
+  topic_pub->add_option("-t,--times", topic.times, "publish this many and exit");
+  topic_pub->add_option("-w,--wait-matching-subscriptions", topic.wait_matching,
+                        "wait for this many subscriptions first (--once: 1)");
+  topic_pub->add_option("--wait-timeout", topic.wait_timeout_s, "longest wait for them (5 s)")
+      ->check(CLI::NonNegativeNumber);
+  for (auto* verb : {topic_echo, topic_hz, topic_bw, topic_pub}) {
+    verb->add_option("--qos-reliability", topic.qos_reliability)->check(CLI::IsMember({"reliable", "best_effort"}));
+    verb->add_option("--qos-durability", topic.qos_durability)->check(CLI::IsMember({"volatile", "transient_local"}));
+    verb->add_option("--qos-depth", topic.qos_depth)->check(CLI::PositiveNumber);
+  }
+
+  rtgnav_tools::NodeCommandOptions node;
+  auto* node_cmd = app.add_subcommand("node", "nodes on the ROS graph, as ros2 node");
+  node_cmd->require_subcommand(1);
+  node_cmd->fallthrough();
+  node_cmd->add_option("--spin-time", node.spin_time_s, "seconds to wait for discovery first (default 1)")
+      ->check(CLI::NonNegativeNumber);
+  auto* node_list = node_cmd->add_subcommand("list", "the nodes");
+  node_list->add_flag("-a,--all", node.all, "hidden nodes too");
+  auto* node_info = node_cmd->add_subcommand("info", "a node's publishers and subscriptions");
+  node_info->add_option("node_name", node.node_name)->required();
+
   CLI11_PARSE(app, argc, argv);
+  if (*topic_cmd) {
+    for (auto* verb : topic_cmd->get_subcommands()) topic.verb = verb->get_name();
+    return rtgnav_tools::topic_command(topic);
+  }
+  if (*node_cmd) {
+    for (auto* verb : node_cmd->get_subcommands()) node.verb = verb->get_name();
+    return rtgnav_tools::node_command(node);
+  }
   if (*nmpc) return rtgnav_tools::bench_nmpc(json);
   if (*mission_cmd) return rtgnav_tools::mission_command(mission);
   if (*report) return rtgnav_tools::report_command(report_dir);

@@ -1,5 +1,6 @@
-// Helpers for rtgnav_core's own tests: loopback-only DDS on a domain of the test's own,
-// and child processes whose output the test reads.
+// Helpers for tests that run processes: loopback-only DDS on a domain of the test's own,
+// and child processes whose output the test reads. Header-only and free of rtgnav_core,
+// so rtgnav_core's own tests include it from the source tree.
 #pragma once
 
 #include <fcntl.h>
@@ -87,6 +88,20 @@ class ChildProcess {
     waitpid(pid_, nullptr, 0);
     exited_ = true;
     return -1;
+  }
+
+  // Waits for the child to exit by itself; its exit status, or -1 (killed) after the timeout.
+  int wait_for_exit(std::chrono::milliseconds timeout = std::chrono::seconds(30)) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    int status = 0;
+    while (std::chrono::steady_clock::now() < end) {
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        exited_ = true;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return interrupt();
   }
 
   std::string output() const {

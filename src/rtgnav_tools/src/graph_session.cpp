@@ -1,0 +1,66 @@
+#include "graph_session.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "rtgnav_core/names.hpp"
+
+namespace rtgnav_tools {
+
+GraphSession open_graph_session(double spin_time_s) {
+  rtgnav::ContextOptions options;
+  options.install_signal_handlers = true;  // Ctrl-C ends echo, hz, bw and pub cleanly
+  GraphSession session;
+  session.context = rtgnav::Context::make(options);
+  rtgnav::NodeOptions node_options;
+  node_options.context = session.context;
+  node_options.use_global_arguments = false;
+  session.node = std::make_shared<rtgnav::Node>("_rtgnav_cli_" + std::to_string(getpid()), node_options);
+  std::this_thread::sleep_for(std::chrono::duration<double>(spin_time_s));
+  return session;
+}
+
+std::string absolute_topic_name(const std::string& name) {
+  const std::string absolute = name.empty() || name.front() == '/' ? name : "/" + name;
+  try {
+    rtgnav::validate_full_topic_name(absolute);
+  } catch (const rtgnav::NameError& e) {
+    throw ToolError(e.what());
+  }
+  return absolute;
+}
+
+std::optional<std::string> find_topic_type(rtgnav::GraphCache& graph, const std::string& topic, double wait_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
+  while (true) {
+    const auto topics = graph.topic_names_and_types();
+    if (const auto found = topics.find(topic); found != topics.end() && !found->second.empty()) {
+      if (found->second.size() > 1) {
+        std::string types;
+        for (const auto& type : found->second) types += (types.empty() ? "" : ", ") + type;
+        throw ToolError("topic '" + topic + "' has more than one type (" + types + "): give the one to use");
+      }
+      return *found->second.begin();
+    }
+    if (std::chrono::steady_clock::now() >= deadline) return std::nullopt;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+rtgnav::QoS qos_matching_publishers(rtgnav::GraphCache& graph, const std::string& topic) {
+  bool any = false, all_reliable = true, all_transient_local = true;
+  for (const auto& endpoint : graph.endpoints(topic)) {
+    if (!endpoint.is_publisher || endpoint.local) continue;
+    any = true;
+    all_reliable = all_reliable && endpoint.reliability == "reliable";
+    all_transient_local = all_transient_local && endpoint.durability == "transient_local";
+  }
+  rtgnav::QoS qos(10);
+  if (!any || !all_reliable) qos.best_effort();
+  if (any && all_transient_local) qos.transient_local();
+  return qos;
+}
+
+}  // namespace rtgnav_tools
