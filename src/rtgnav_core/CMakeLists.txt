@@ -50,7 +50,7 @@ target_link_libraries(rtgnav_core
 include(cmake/rtgnav_components.cmake)
 
 add_executable(component_container src/component_container.cpp)
-target_link_libraries(component_container PRIVATE rtgnav_core)
+target_link_libraries(component_container PRIVATE rtgnav_core yaml-cpp)
 
 # Demo components: Talker and Listener on `chatter`, as ROS 2's demo_nodes_cpp.
 add_library(rtgnav_demo_components SHARED demo/talker.cpp demo/listener.cpp)

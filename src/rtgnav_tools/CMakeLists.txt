@@ -21,7 +21,8 @@ find_package(yaml-cpp REQUIRED)
 # The subcommands as a static library: the executable and the tests link the same code.
 add_library(rtgnav_tools_commands STATIC src/bench_perception.cpp src/bench_planner.cpp src/bench_nmpc.cpp
   src/plan_command.cpp src/planner_map.cpp src/scenario_world.cpp src/mission_command.cpp src/mission_runner.cpp
-  src/mission_evaluator.cpp src/report_command.cpp src/graph_session.cpp src/topic_command.cpp src/node_command.cpp)
+  src/mission_evaluator.cpp src/report_command.cpp src/graph_session.cpp src/topic_command.cpp src/node_command.cpp
+  src/launch_file.cpp src/process_supervisor.cpp src/launch_command.cpp)
 target_include_directories(rtgnav_tools_commands PUBLIC src)
 target_link_libraries(rtgnav_tools_commands PUBLIC rtgnav_perception::rtgnav_perception rtgnav_sim::rtgnav_sim
   rtgnav_terrain::rtgnav_terrain rtgnav_planner::rtgnav_planner rtgnav_power::rtgnav_power rtgnav_nmpc::rtgnav_nmpc
@@ -36,6 +37,9 @@ include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  add_executable(test_launch_file test/test_launch_file.cpp)
+  target_link_libraries(test_launch_file PRIVATE rtgnav_tools_commands GTest::gtest_main)
+  gtest_discover_tests(test_launch_file DISCOVERY_MODE PRE_TEST)
   add_executable(test_mission test/test_mission_evaluator.cpp test/test_mission_end_to_end.cpp)
   target_link_libraries(test_mission PRIVATE rtgnav_tools_commands GTest::gtest_main)
   target_compile_definitions(test_mission PRIVATE

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "install_prefixes.hpp"
 #include "rtgnav_core/executor.hpp"
+#include "rtgnav_core/install_prefixes.hpp"
 
 namespace rtgnav {
 namespace {

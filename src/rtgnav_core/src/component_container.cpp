@@ -1,11 +1,20 @@
 // component_container: loads components by class name into one process and spins them.
 //
 //   component_container [--executor single|multi|discrete-event] [--threads N]
-//                       [--sim-duration SECONDS] CLASS[:NODE_NAME]... [--ros-args ...]
+//                       [--sim-duration SECONDS] [--components FILE] CLASS[:NODE_NAME]...
+//                       [--ros-args ...]
 //   component_container --list
 //
-// --ros-args apply to every component (prefix rules with a node name to aim them:
-// -r talker:chatter:=/other, or use a --params-file with node keys).
+// --ros-args apply to every CLASS component (prefix rules with a node name to aim them:
+// -r talker:chatter:=/other, or use a --params-file with node keys). A --components file
+// (what `rtgnav launch` writes for a node_container) gives each component its own name,
+// namespace, remaps, parameters and intra-process setting, as ROS 2's LoadNode request:
+//   components:
+//   - {plugin: rtgnav_demo::Talker, name: talker, namespace: /demo, remap: ["chatter:=/news"],
+//      param: ["period_s:=0.5"], params_file: [], use_intra_process_comms: true}
+// Such components do not take the container's own --ros-args rules, as in rclcpp_components.
+#include <yaml-cpp/yaml.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -21,6 +30,7 @@ struct ContainerOptions {
   size_t threads = 0;
   double sim_duration_s = -1.0;  // discrete-event: <0 runs until no timer is left
   std::vector<std::string> components;
+  std::string components_file;
   bool list = false;
 };
 
@@ -52,6 +62,8 @@ ContainerOptions parse(const std::vector<std::string>& args) {
       options.threads = std::stoul(value());
     } else if (arg == "--sim-duration") {
       options.sim_duration_s = std::stod(value());
+    } else if (arg == "--components") {
+      options.components_file = value();
     } else if (arg == "--list") {
       options.list = true;
     } else if (arg.rfind("--", 0) == 0) {
@@ -60,8 +72,36 @@ ContainerOptions parse(const std::vector<std::string>& args) {
       options.components.push_back(arg);
     }
   }
-  if (options.components.empty() && !options.list) usage_error("no component class given");
+  if (options.components.empty() && options.components_file.empty() && !options.list) {
+    usage_error("no component class given");
+  }
   return options;
+}
+
+// The --components file: one NodeOptions per component, with its class name.
+std::vector<std::pair<std::string, rtgnav::NodeOptions>> read_components_file(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  if (!root["components"] || !root["components"].IsSequence()) throw std::runtime_error(path + ": needs a 'components' list");
+  std::vector<std::pair<std::string, rtgnav::NodeOptions>> components;
+  for (const YAML::Node& entry : root["components"]) {
+    const std::string where = path + ":" + std::to_string(entry.Mark().line + 1);
+    if (!entry["plugin"]) throw std::runtime_error(where + ": a component needs 'plugin'");
+    rtgnav::NodeOptions options;
+    options.use_global_arguments = false;
+    if (entry["name"]) options.arguments.insert(options.arguments.end(), {"-r", "__node:=" + entry["name"].as<std::string>()});
+    if (entry["namespace"]) options.arguments.insert(options.arguments.end(), {"-r", "__ns:=" + entry["namespace"].as<std::string>()});
+    for (const auto& file : entry["params_file"]) options.arguments.insert(options.arguments.end(), {"--params-file", file.as<std::string>()});
+    for (const auto& param : entry["param"]) options.arguments.insert(options.arguments.end(), {"-p", param.as<std::string>()});
+    for (const auto& remap : entry["remap"]) options.arguments.insert(options.arguments.end(), {"-r", remap.as<std::string>()});
+    if (entry["use_intra_process_comms"]) options.use_intra_process_comms = entry["use_intra_process_comms"].as<bool>();
+    components.emplace_back(entry["plugin"].as<std::string>(), std::move(options));
+  }
+  return components;
 }
 
 }  // namespace
@@ -82,6 +122,18 @@ int main(int argc, char** argv) {
     auto context = rtgnav::Context::make(context_options);
     const bool discrete = options.executor == "discrete-event";
     std::vector<std::shared_ptr<rtgnav::Node>> nodes;
+    auto loaded = [&](const std::string& class_name) {
+      std::fprintf(stderr, "[INFO] [component_container]: loaded %s as %s\n", class_name.c_str(),
+                   nodes.back()->get_fully_qualified_name().c_str());
+    };
+    if (!options.components_file.empty()) {
+      for (auto& [class_name, node_options] : read_components_file(options.components_file)) {
+        node_options.with_context(context);
+        if (discrete) node_options.append_parameter_override("use_sim_time", true);
+        nodes.push_back(rtgnav::load_component(class_name, node_options));
+        loaded(class_name);
+      }
+    }
     for (const auto& spec : options.components) {
       const size_t colon = spec.rfind(':');
       const bool renamed = colon != std::string::npos && colon > 0 && spec[colon - 1] != ':';
@@ -91,8 +143,7 @@ int main(int argc, char** argv) {
       if (renamed) node_options.arguments = {"-r", "__node:=" + spec.substr(colon + 1)};
       if (discrete) node_options.append_parameter_override("use_sim_time", true);
       nodes.push_back(rtgnav::load_component(class_name, node_options));
-      std::fprintf(stderr, "[INFO] [component_container]: loaded %s as %s\n", class_name.c_str(),
-                   nodes.back()->get_fully_qualified_name().c_str());
+      loaded(class_name);
     }
     if (discrete) {
       rtgnav::DiscreteEventExecutor executor(context);

@@ -1,6 +1,7 @@
-#include "install_prefixes.hpp"
+#include "rtgnav_core/install_prefixes.hpp"
 
 #include <cstdlib>
+#include <filesystem>
 #include <set>
 #include <sstream>
 
@@ -10,7 +11,7 @@ std::vector<std::string> install_prefixes(const char* own_variable) {
   std::vector<std::string> prefixes;
   std::set<std::string> seen;
   for (const char* variable : {own_variable, "AMENT_PREFIX_PATH", "CMAKE_PREFIX_PATH"}) {
-    const char* value = std::getenv(variable);
+    const char* value = variable == nullptr ? nullptr : std::getenv(variable);
     if (value == nullptr) continue;
     std::stringstream stream(value);
     std::string prefix;
@@ -19,6 +20,13 @@ std::vector<std::string> install_prefixes(const char* own_variable) {
     }
   }
   return prefixes;
+}
+
+std::string find_package_prefix(const std::string& package) {
+  for (const auto& prefix : install_prefixes(nullptr)) {
+    if (std::filesystem::exists(std::filesystem::path(prefix) / "share" / package / "package.xml")) return prefix;
+  }
+  return "";
 }
 
 }  // namespace rtgnav

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "install_prefixes.hpp"
+#include "rtgnav_core/install_prefixes.hpp"
 
 namespace rtgnav {
 namespace {

@@ -9,6 +9,7 @@
 //   rtgnav topic list [-t] | info NAME [-v] | echo NAME [TYPE] [--once] [--field a.b] | hz NAME | bw NAME
 //              | pub NAME TYPE 'yaml' [--rate R | --once]
 //   rtgnav node list [-a] | info NAME
+//   rtgnav launch FILE.launch.yaml [name:=value ...] [--print]
 #include <CLI/CLI.hpp>
 
 #include "bench_nmpc.hpp"
@@ -16,6 +17,7 @@
 #include "report_command.hpp"
 #include "bench_perception.hpp"
 #include "bench_planner.hpp"
+#include "launch_command.hpp"
 #include "node_command.hpp"
 #include "plan_command.hpp"
 #include "topic_command.hpp"
@@ -128,7 +130,14 @@ int main(int argc, char** argv) {
   auto* node_info = node_cmd->add_subcommand("info", "a node's publishers and subscriptions");
   node_info->add_option("node_name", node.node_name)->required();
 
+  rtgnav_tools::LaunchCommandOptions launch;
+  auto* launch_cmd = app.add_subcommand("launch", "start the processes of a ROS 2 YAML launch file");
+  launch_cmd->add_option("file", launch.file, "FILE.launch.yaml")->required()->check(CLI::ExistingFile);
+  launch_cmd->add_option("arguments", launch.arguments, "launch arguments, name:=value");
+  launch_cmd->add_flag("--print", launch.print, "print each process's command line instead of running");
+
   CLI11_PARSE(app, argc, argv);
+  if (*launch_cmd) return rtgnav_tools::launch_command(launch);
   if (*topic_cmd) {
     for (auto* verb : topic_cmd->get_subcommands()) topic.verb = verb->get_name();
     return rtgnav_tools::topic_command(topic);
