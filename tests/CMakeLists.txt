@@ -75,3 +75,17 @@ target_compile_definitions(test_graph_tools PRIVATE
   RTGNAV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config/scenarios")
 gtest_discover_tests(test_graph_tools DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "RTGNAV_INTERFACE_PATH=${interface_path};ROS_LOCALHOST_ONLY=1" TIMEOUT 120)
+
+# rtgnav launch running processes: labels, Ctrl-C order, respawn, on_exit: shutdown, errors.
+add_executable(test_launch launch/test_launch.cpp)
+target_link_libraries(test_launch PRIVATE rtgnav_testing::rtgnav_testing GTest::gtest_main)
+target_compile_definitions(test_launch PRIVATE RTGNAV_EXE="${RTGNAV_EXE}")
+gtest_discover_tests(test_launch DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "ROS_LOCALHOST_ONLY=1" TIMEOUT 120)
+
+# The mission launch files composed and split, each evaluated by `rtgnav evaluate` (real time).
+add_executable(test_mission_launch launch/test_mission_launch.cpp)
+target_link_libraries(test_mission_launch PRIVATE rtgnav_testing::rtgnav_testing rtgnav_core::rtgnav_core GTest::gtest_main)
+target_compile_definitions(test_mission_launch PRIVATE RTGNAV_EXE="${RTGNAV_EXE}"
+  RTGNAV_LAUNCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../launch_scripts"
+  RTGNAV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config/scenarios")
+gtest_discover_tests(test_mission_launch DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "ROS_LOCALHOST_ONLY=1" TIMEOUT 600)

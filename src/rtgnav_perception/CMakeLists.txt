@@ -30,6 +30,7 @@ target_link_libraries(rtgnav_perception PUBLIC rtgnav_terrain::rtgnav_terrain
 
 add_library(rtgnav_perception_components SHARED src/terrain_perception_component.cpp)
 target_link_libraries(rtgnav_perception_components PUBLIC rtgnav_perception rtgnav_core::rtgnav_core
+  rtgnav_terrain::rtgnav_terrain_messages
   rtgnav_msgs::rtgnav_msgs sensor_msgs::sensor_msgs nav_msgs::nav_msgs std_msgs::std_msgs)
 rtgnav_register_components(TARGET rtgnav_perception_components CLASSES rtgnav_perception::TerrainPerceptionComponent)
 rtgnav_add_component_executable(terrain_perception CLASS rtgnav_perception::TerrainPerceptionComponent

@@ -27,6 +27,7 @@ find_package(geometry_msgs REQUIRED)
 find_package(nav_msgs REQUIRED)
 add_library(rtgnav_planner_components SHARED src/planner_component.cpp)
 target_link_libraries(rtgnav_planner_components PUBLIC rtgnav_planner rtgnav_core::rtgnav_core rtgnav_msgs::rtgnav_msgs
+  rtgnav_terrain::rtgnav_terrain_messages
   geometry_msgs::geometry_msgs nav_msgs::nav_msgs)
 rtgnav_register_components(TARGET rtgnav_planner_components CLASSES rtgnav_planner::PlannerComponent)
 rtgnav_add_component_executable(planner CLASS rtgnav_planner::PlannerComponent TARGET rtgnav_planner_components)

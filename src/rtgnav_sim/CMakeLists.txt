@@ -24,6 +24,7 @@ target_link_libraries(rtgnav_sim PUBLIC rtgnav_terrain::rtgnav_terrain rtgnav_po
 
 add_library(rtgnav_sim_components SHARED src/terrain_sim_component.cpp)
 target_link_libraries(rtgnav_sim_components PUBLIC rtgnav_sim rtgnav_core::rtgnav_core rtgnav_msgs::rtgnav_msgs
+  rtgnav_terrain::rtgnav_terrain_messages
   geometry_msgs::geometry_msgs nav_msgs::nav_msgs sensor_msgs::sensor_msgs rosgraph_msgs::rosgraph_msgs)
 rtgnav_register_components(TARGET rtgnav_sim_components CLASSES rtgnav_sim::TerrainSimComponent)
 rtgnav_add_component_executable(terrain_sim CLASS rtgnav_sim::TerrainSimComponent TARGET rtgnav_sim_components)

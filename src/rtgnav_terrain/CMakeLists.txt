@@ -18,8 +18,15 @@ target_include_directories(rtgnav_terrain PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(rtgnav_terrain PUBLIC Eigen3::Eigen PRIVATE PNG::PNG)
 
+# TerrainGrid <-> rtgnav_msgs/TerrainMap, apart: the grid library itself knows no messages.
+find_package(rtgnav_msgs REQUIRED)
+find_package(nav_msgs REQUIRED)
+add_library(rtgnav_terrain_messages SHARED src/terrain_map_message.cpp)
+add_library(rtgnav_terrain::rtgnav_terrain_messages ALIAS rtgnav_terrain_messages)
+target_link_libraries(rtgnav_terrain_messages PUBLIC rtgnav_terrain rtgnav_msgs::rtgnav_msgs nav_msgs::nav_msgs)
+
 find_package(rtgnav_cmake REQUIRED)
-rtgnav_install_library(TARGETS rtgnav_terrain DEPENDENCIES Eigen3)
+rtgnav_install_library(TARGETS rtgnav_terrain rtgnav_terrain_messages DEPENDENCIES Eigen3 rtgnav_msgs nav_msgs)
 
 include(CTest)
 if(BUILD_TESTING)

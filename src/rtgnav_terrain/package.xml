@@ -11,6 +11,8 @@
   <buildtool_depend>rtgnav_cmake</buildtool_depend>
   <depend>libeigen3-dev</depend>
   <depend>libpng-dev</depend>
+  <depend>rtgnav_msgs</depend>
+  <depend>nav_msgs</depend>
   <test_depend>libgtest-dev</test_depend>
 
   <export>

@@ -20,7 +20,7 @@ find_package(yaml-cpp REQUIRED)
 
 # The subcommands as a static library: the executable and the tests link the same code.
 add_library(rtgnav_tools_commands STATIC src/bench_perception.cpp src/bench_planner.cpp src/bench_nmpc.cpp
-  src/plan_command.cpp src/planner_map.cpp src/scenario_world.cpp src/mission_command.cpp src/mission_runner.cpp
+  src/plan_command.cpp src/planner_map.cpp src/scenario_world.cpp src/mission_command.cpp src/mission_runner.cpp src/mission_recorder.cpp
   src/mission_evaluator.cpp src/report_command.cpp src/graph_session.cpp src/topic_command.cpp src/node_command.cpp
   src/launch_file.cpp src/process_supervisor.cpp src/launch_command.cpp)
 target_include_directories(rtgnav_tools_commands PUBLIC src)

@@ -11,6 +11,7 @@
 #include "rtgnav_perception/pose_history.hpp"
 #include "rtgnav_perception/terrain_perception.hpp"
 #include "rtgnav_terrain/heightmap_io.hpp"
+#include "rtgnav_terrain/terrain_map_message.hpp"
 #include "sensor_msgs/msg/point_cloud2.hpp"
 #include "std_msgs/msg/string.hpp"
 
@@ -50,6 +51,21 @@ class TerrainPerceptionComponent : public Node {
                                     declare_parameter<double>("prior.offset_m", 0.0)};
       perception_->set_prior(terrain::load_heightmap(prior, config.map_origin_m,
                                                      declare_parameter<double>("prior.resolution_m", 1.0), scale));
+    }
+
+    // Or the prior from a topic (the simulator's sim.publish_prior_map, an orbital DEM
+    // sent from the ground): what a graph started from launch files uses.
+    const std::string prior_topic = declare_parameter<std::string>("prior.topic", "");
+    if (!prior_topic.empty()) {
+      prior_subscription_ = create_subscription<rtgnav_msgs::msg::TerrainMap>(
+          prior_topic, TransientLocalQoS(1), [this](const rtgnav_msgs::msg::TerrainMap& prior) {
+            try {
+              perception_->set_prior(terrain::grid_from_message(prior));
+              publish();
+            } catch (const std::exception& e) {
+              warn_once(std::string("prior map refused: ") + e.what());
+            }
+          });
     }
 
     map_publisher_ = create_publisher<rtgnav_msgs::msg::TerrainMap>("/terrain/map", TransientLocalQoS(1));
@@ -127,34 +143,16 @@ class TerrainPerceptionComponent : public Node {
   void publish() {
     published_version_ = perception_->map_version();
     const auto& map = perception_->map();
-    const Time stamp = now();
-    nav_msgs::msg::MapMetaData info;
-    info.map_load_time(stamp.to_msg());
-    info.resolution(float(map.resolution_m()));
-    info.width(uint32_t(map.cols()));
-    info.height(uint32_t(map.rows()));
-    // MapMetaData's origin is the corner of cell (0, 0); the grid's nodes are cell centres.
-    info.origin().position().x(map.origin_m().x() - map.resolution_m() / 2);
-    info.origin().position().y(map.origin_m().y() - map.resolution_m() / 2);
-
-    auto message = std::make_unique<rtgnav_msgs::msg::TerrainMap>();
-    message->header().stamp(stamp.to_msg());
-    message->header().frame_id("map");
-    message->info(info);
-    const std::pair<const char*, const char*> layers[] = {
-        {terrain::TerrainGrid::kElevation, "m"}, {perception::kSlope, "rad"}, {perception::kRoughness, "m"},
-        {perception::kStep, "m"}, {perception::kTraversability, "1"}, {perception::kObserved, "1"},
-        {perception::kNormalX, "1"}, {perception::kNormalY, "1"}};
-    for (const auto& [name, unit] : layers) {
-      rtgnav_msgs::msg::TerrainLayer layer;
-      layer.name(name);
-      layer.unit(unit);
-      const terrain::Layer& data = map.layer(name);
-      layer.data().assign(data.data(), data.data() + data.size());
-      message->layers().push_back(std::move(layer));
-    }
+    const auto stamp = now().to_msg();
+    auto message = std::make_unique<rtgnav_msgs::msg::TerrainMap>(terrain::terrain_map_message(
+        map,
+        {{terrain::TerrainGrid::kElevation, "m"}, {perception::kSlope, "rad"}, {perception::kRoughness, "m"},
+         {perception::kStep, "m"}, {perception::kTraversability, "1"}, {perception::kObserved, "1"},
+         {perception::kNormalX, "1"}, {perception::kNormalY, "1"}},
+        stamp));
     message->map_version(uint32_t(published_version_));
     message->observed_fraction(float(perception_->observed_fraction()));
+    const nav_msgs::msg::MapMetaData& info = message->info();
 
     auto grid = std::make_unique<nav_msgs::msg::OccupancyGrid>();
     grid->header(message->header());
@@ -179,6 +177,7 @@ class TerrainPerceptionComponent : public Node {
   std::shared_ptr<Subscription<nav_msgs::msg::Odometry>> odom_subscription_;
   std::shared_ptr<Subscription<sensor_msgs::msg::PointCloud2>> points_subscription_;
   std::shared_ptr<Subscription<std_msgs::msg::String>> save_subscription_;
+  std::shared_ptr<Subscription<rtgnav_msgs::msg::TerrainMap>> prior_subscription_;
   std::shared_ptr<Timer> timer_;
 };
 

@@ -17,6 +17,7 @@
 #include "rtgnav_core/component.hpp"
 #include "rtgnav_msgs/msg/planner_status.hpp"
 #include "rtgnav_msgs/msg/power_status.hpp"
+#include "rtgnav_terrain/terrain_map_message.hpp"
 #include "rtgnav_msgs/msg/spline_trajectory.hpp"
 #include "rtgnav_msgs/msg/terrain_map.hpp"
 #include "rtgnav_planner/corridor_check.hpp"
@@ -31,24 +32,6 @@ namespace Status = rtgnav_msgs::msg::PlannerStatus_Constants;
 
 double yaw_of(const geometry_msgs::msg::Quaternion& q) {
   return terrain::body_angles(Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z())).yaw_rad;
-}
-
-// The message's grid as a TerrainGrid: MapMetaData's origin is the corner of cell (0, 0),
-// the grid's nodes are cell centres.
-terrain::TerrainGrid grid_from(const rtgnav_msgs::msg::TerrainMap& message) {
-  const auto& info = message.info();
-  const double res = info.resolution();
-  terrain::TerrainGrid grid(Eigen::Vector2d(info.origin().position().x() + res / 2, info.origin().position().y() + res / 2),
-                            res, info.width(), info.height());
-  for (const auto& layer : message.layers()) {
-    if (layer.data().size() != size_t(info.width()) * info.height()) {
-      throw std::invalid_argument("terrain map layer '" + layer.name() + "' has " + std::to_string(layer.data().size()) +
-                                  " cells, the grid " + std::to_string(size_t(info.width()) * info.height()));
-    }
-    terrain::Layer& target = layer.name() == terrain::TerrainGrid::kElevation ? grid.elevation() : grid.add_layer(layer.name());
-    std::copy(layer.data().begin(), layer.data().end(), target.data());
-  }
-  return grid;
 }
 
 class PlannerComponent : public Node {
@@ -75,7 +58,7 @@ class PlannerComponent : public Node {
         "/terrain/map", TransientLocalQoS(1), [this](std::shared_ptr<const rtgnav_msgs::msg::TerrainMap> map) {
           // Converted once here, with its clearance map: the corridor check and every plan on it share them.
           try {
-            auto grid = std::make_shared<const terrain::TerrainGrid>(grid_from(*map));
+            auto grid = std::make_shared<const terrain::TerrainGrid>(terrain::grid_from_message(*map));
             map_clearance_ = std::make_shared<const terrain::TerrainGrid>(planner::clearance_map(*grid));
             map_ = std::move(grid);
           } catch (const std::exception& error) {  // the last good map stays

@@ -23,6 +23,7 @@
 #include "rtgnav_sim/rover_kinematics.hpp"
 #include "rtgnav_terrain/heightmap_io.hpp"
 #include "rtgnav_terrain/lunar_terrain.hpp"
+#include "rtgnav_terrain/terrain_map_message.hpp"
 #include "sensor_msgs/msg/point_cloud2.hpp"
 
 namespace rtgnav_sim {
@@ -98,6 +99,7 @@ class TerrainSimComponent : public Node {
     step_timer_ = create_timer(Duration::from_seconds(1.0 / rate_hz), [this] { step(); });
     if (lidar.rate_hz > 0) lidar_timer_ = create_timer(Duration::from_seconds(1.0 / lidar.rate_hz), [this] { scan(); });
     if (param<bool>("sim.publish_clock", false)) start_clock();
+    if (param<bool>("sim.publish_prior_map", false)) publish_prior_map();
     reject_unknown_scenario_keys();
     RTGNAV_INFO(get_logger(), "terrain %zu x %zu nodes at %.2f m, %zu craters, %zu rocks; rover at (%.2f, %.2f)",
                 terrain_.grid.cols(), terrain_.grid.rows(), terrain_.grid.resolution_m(), terrain_.craters.size(),
@@ -259,6 +261,18 @@ class TerrainSimComponent : public Node {
     points_publisher_->publish(std::move(cloud));
   }
 
+  // The coarse DEM a mission starts from (what orbital imagery would give): the true terrain
+  // every mission.prior_map_resolution_m, once, on /terrain/prior (transient local), for
+  // perception's prior.topic in a launched graph. (A null in the scenario file reads as the
+  // 1 m default here; 0 gives no prior.)
+  void publish_prior_map() {
+    const double resolution_m = param<double>("mission.prior_map_resolution_m", 1.0);
+    if (!(resolution_m > 0)) return;
+    prior_publisher_ = create_publisher<rtgnav_msgs::msg::TerrainMap>("/terrain/prior", TransientLocalQoS(1));
+    prior_publisher_->publish(terrain::terrain_map_message(terrain::resampled(terrain_.grid, resolution_m),
+                                                           {{terrain::TerrainGrid::kElevation, "m"}}, now().to_msg()));
+  }
+
   // As the clock source of a split graph: simulated time = real_time_factor x wall time.
   void start_clock() {
     const double factor = param<double>("sim.real_time_factor", 1.0);
@@ -293,6 +307,7 @@ class TerrainSimComponent : public Node {
   std::shared_ptr<Publisher<rtgnav_msgs::msg::PowerSample>> power_publisher_;
   std::shared_ptr<Publisher<sensor_msgs::msg::PointCloud2>> points_publisher_;
   std::shared_ptr<Publisher<rosgraph_msgs::msg::Clock>> clock_publisher_;
+  std::shared_ptr<Publisher<rtgnav_msgs::msg::TerrainMap>> prior_publisher_;
   std::shared_ptr<Subscription<geometry_msgs::msg::Twist>> cmd_subscription_;
   std::shared_ptr<Timer> step_timer_, lidar_timer_, clock_timer_;
 };

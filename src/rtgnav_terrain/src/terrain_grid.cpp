@@ -88,4 +88,15 @@ std::vector<std::string> TerrainGrid::layer_names() const {
   return names;
 }
 
+TerrainGrid resampled(const TerrainGrid& grid, double resolution_m) {
+  TerrainGrid out = TerrainGrid::covering(grid.origin_m(), grid.size_m(), resolution_m);
+  for (size_t row = 0; row < out.rows(); ++row) {
+    for (size_t col = 0; col < out.cols(); ++col) {
+      const Eigen::Vector2d p = out.node_position(col, row);
+      out.height_at_node(col, row) = float(grid.height(p.x(), p.y()));
+    }
+  }
+  return out;
+}
+
 }  // namespace rtgnav::terrain

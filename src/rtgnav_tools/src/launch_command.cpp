@@ -28,6 +28,7 @@ int launch_command(const LaunchCommandOptions& options) {
   if (options.print) {
     for (const auto& process : launch.processes) {
       std::printf("%s (%s):", process.label.c_str(), process.source.c_str());
+      for (const auto& [name, value] : process.environment) std::printf(" %s=%s", name.c_str(), value.c_str());
       std::printf(" %s", process.executable.c_str());
       for (const auto& argument : process.arguments) std::printf(" %s", argument.c_str());
       std::printf("%s%s\n", process.respawn ? "  [respawn]" : "", process.required ? "  [on_exit: shutdown]" : "");

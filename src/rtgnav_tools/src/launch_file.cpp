@@ -149,6 +149,8 @@ class LaunchFileReader {
         const std::string name = required_text(body, "name", tag, scope);
         if (const auto found = given.find(name); found != given.end()) {
           scope.variables[name] = found->second;
+        } else if (scope.variables.count(name) > 0) {
+          // Already set by the including file: as in ROS 2, a default does not override it.
         } else if (body["default"]) {
           scope.variables[name] = text(body["default"], scope);
         } else {
@@ -257,10 +259,43 @@ class LaunchFileReader {
       if (on_exit != "shutdown") fail(body["on_exit"], "on_exit: only 'shutdown' is known, not '" + on_exit + "'");
       process.required = true;
     }
+    if (body["env"]) {
+      if (!body["env"].IsSequence()) fail(body["env"], "'env' is a list of {name, value}");
+      for (const YAML::Node& variable : body["env"]) {
+        check_attributes(variable, "env", {"name", "value"});
+        process.environment.emplace_back(required_text(variable, "name", "env", scope),
+                                         required_text(variable, "value", "env", scope));
+      }
+    }
     if (body["args"]) {
       std::istringstream words(text(body["args"], scope));
       for (std::string word; words >> word;) process.arguments.push_back(word);
     }
+  }
+
+  // launch-prefix: "nice -n 10": the process runs under that command (found on PATH).
+  void apply_launch_prefix(const YAML::Node& body, const Scope& scope, ProcessDescription& process) const {
+    if (!body["launch-prefix"]) return;
+    std::istringstream words(text(body["launch-prefix"], scope));
+    std::vector<std::string> prefix;
+    for (std::string word; words >> word;) prefix.push_back(word);
+    if (prefix.empty()) return;
+    std::string program = prefix[0];
+    if (program.find('/') == std::string::npos) {
+      const char* path = std::getenv("PATH");
+      std::istringstream directories(path == nullptr ? "/usr/bin:/bin" : path);
+      std::string found;
+      for (std::string directory; found.empty() && std::getline(directories, directory, ':');) {
+        if (fs::exists(fs::path(directory) / program)) found = (fs::path(directory) / program).string();
+      }
+      if (found.empty()) fail(body["launch-prefix"], "launch-prefix '" + program + "' is not on PATH");
+      program = found;
+    }
+    std::vector<std::string> arguments(prefix.begin() + 1, prefix.end());
+    arguments.push_back(process.executable);
+    arguments.insert(arguments.end(), process.arguments.begin(), process.arguments.end());
+    process.executable = program;
+    process.arguments = std::move(arguments);
   }
 
   std::string label(const std::string& base) {
@@ -269,7 +304,7 @@ class LaunchFileReader {
 
   void read_node(const YAML::Node& body, const Scope& scope, const std::string& source) {
     check_attributes(body, "node", {"pkg", "exec", "name", "namespace", "param", "remap", "args", "respawn",
-                                    "respawn_delay", "on_exit", "output"});
+                                    "respawn_delay", "on_exit", "output", "env", "launch-prefix"});
     const std::string package = required_text(body, "pkg", "node", scope);
     const std::string exec = required_text(body, "exec", "node", scope);
     ProcessDescription process;
@@ -290,12 +325,13 @@ class LaunchFileReader {
     for (const auto& file : files) args.insert(args.end(), {"--params-file", file});
     for (const auto& [key, value] : parameters) args.insert(args.end(), {"-p", key + ":=" + value});
     for (const auto& [from, to] : read_remaps(body, scope)) args.insert(args.end(), {"-r", from + ":=" + to});
+    apply_launch_prefix(body, scope, process);
     out_.processes.push_back(std::move(process));
   }
 
   void read_container(const YAML::Node& body, const Scope& scope, const std::string& source) {
     check_attributes(body, "node_container", {"pkg", "exec", "name", "namespace", "composable_node", "args",
-                                              "respawn", "respawn_delay", "on_exit", "output"});
+                                              "respawn", "respawn_delay", "on_exit", "output", "env", "launch-prefix"});
     ProcessDescription process;
     process.source = source;
     process.executable = executable(body, required_text(body, "pkg", "node_container", scope),
@@ -334,6 +370,7 @@ class LaunchFileReader {
       }
       process.components.push_back(std::move(component));
     }
+    apply_launch_prefix(body, scope, process);
     out_.processes.push_back(std::move(process));
   }
 

@@ -6,7 +6,7 @@
 //   - node: {pkg: rtgnav_power, exec: power_budget, name: power_budget, namespace: /,
 //            param: [{name: rate_hz, value: 10.0}, {from: "$(var config)/power.yaml"}],
 //            remap: [{from: /odom, to: /rover/odom}], args: "--extra", respawn: true,
-//            respawn_delay: 1.0, on_exit: shutdown}
+//            respawn_delay: 1.0, on_exit: shutdown, env: [{name: OMP_WAIT_POLICY, value: passive}]}
 //   - node_container: {pkg: rtgnav_core, exec: component_container, name: rover,
 //            composable_node: [{pkg: rtgnav_sim, plugin: rtgnav_sim::TerrainSimComponent,
 //            name: terrain_sim, param: [...], remap: [...],
@@ -46,6 +46,7 @@ struct ProcessDescription {
   std::string label;        // output prefix "[label]", e.g. "planner-3"
   std::string executable;   // absolute path
   std::vector<std::string> arguments;
+  std::vector<std::pair<std::string, std::string>> environment;  // env: set in the child only
   bool respawn = false;
   double respawn_delay_s = 0;
   bool required = false;    // on_exit: shutdown — its exit ends the launch, non-zero

@@ -2,6 +2,7 @@
 //   rtgnav plan SCENARIO.yaml [--planner energy|baseline|speedcap|all] [--solver lbfgs|ipopt] [--json] [--export FILE.csv]
 //   rtgnav mission SCENARIO.yaml [--planner energy|baseline|speedcap|all] [--out DIR] [--json] [--real-time-factor F]
 //                  [--dds] [--log-level L]
+//   rtgnav evaluate SCENARIO.yaml [--planner NAME] [--out DIR] [--json] [--no-goal] [--graph-wait S]
 //   rtgnav report DIR
 //   rtgnav bench perception [--json] [--scans N]
 //   rtgnav bench planner [--json] [--trials N] [--solver lbfgs|ipopt]
@@ -48,6 +49,16 @@ int main(int argc, char** argv) {
   mission_cmd->add_flag("--dds", mission.dds, "also on DDS (localhost) so ROS 2 tools can watch");
   mission_cmd->add_option("--log-level", mission.log_level, "the components' log level")
       ->check(CLI::IsMember({"debug", "info", "warn", "error", "fatal"}));
+
+  rtgnav_tools::MissionCommandOptions evaluate;
+  rtgnav_tools::WatchOptions watch;
+  auto* evaluate_cmd = app.add_subcommand("evaluate", "watch a launched graph over DDS and report the mission's metrics");
+  evaluate_cmd->add_option("scenario", evaluate.scenario, "the scenario the graph runs")->required()->check(CLI::ExistingFile);
+  evaluate_cmd->add_option("--planner", evaluate.planner, "the planner's mode, to label the run (energy)");
+  evaluate_cmd->add_option("--out", evaluate.out_dir, "write metrics.json, <planner>.csv and the plots here");
+  evaluate_cmd->add_flag("--json", evaluate.json, "the metrics as JSON");
+  evaluate_cmd->add_flag("--no-goal", [&](int64_t) { watch.send_goal = false; }, "do not send the scenario's goal");
+  evaluate_cmd->add_option("--graph-wait", watch.graph_wait_s, "seconds to wait for the graph (60)")->check(CLI::PositiveNumber);
 
   std::string report_dir;
   auto* report = app.add_subcommand("report", "re-draw the plots of a `rtgnav mission --out DIR` directory");
@@ -138,6 +149,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   if (*launch_cmd) return rtgnav_tools::launch_command(launch);
+  if (*evaluate_cmd) return rtgnav_tools::evaluate_command(evaluate, watch);
   if (*topic_cmd) {
     for (auto* verb : topic_cmd->get_subcommands()) topic.verb = verb->get_name();
     return rtgnav_tools::topic_command(topic);

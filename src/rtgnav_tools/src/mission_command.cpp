@@ -83,20 +83,68 @@ void write_terrain(const std::string& path, const terrain::TerrainGrid& grid, co
   }
 }
 
+// Table or JSON on stdout, metrics.json, <planner>.csv and the plots under --out; the exit
+// code: 0, or 3 when a run ended without reaching the goal.
+int report(const MissionCommandOptions& options, const ScenarioWorld& world,
+           const std::vector<std::pair<MissionMetrics, MissionLog>>& runs) {
+  const terrain::SurfaceMapper truth(world.terrain.grid, rover_footprint(world.power.rover));
+  std::vector<MissionMetrics> results;
+  for (const auto& [metrics, log] : runs) {
+    if (!options.out_dir.empty()) write_series(options.out_dir + "/" + metrics.planner + ".csv", log, truth, world.power);
+    results.push_back(metrics);
+  }
+  std::string json = results.size() == 1 ? to_json(results[0]) : "[";
+  if (results.size() > 1) {
+    for (size_t i = 0; i < results.size(); ++i) json += (i ? ", " : "") + to_json(results[i]);
+    json += "]";
+  }
+  if (!options.out_dir.empty()) std::ofstream(options.out_dir + "/metrics.json") << json << '\n';
+  if (options.json) {
+    std::printf("%s\n", json.c_str());
+  } else {
+    std::printf("%s: %s\n%-9s %8s %9s %9s %8s %9s %8s %10s %9s %8s %8s %8s %9s\n", options.scenario.c_str(),
+                world.name.c_str(), "planner", "reached", "P_pmax_W", "P_tmax_W", "e_y_m", "e_vx_m/s", "plan_ms",
+                "duration_s", "energy_Wh", "viol_s", "min_soc", "replans", "sim/wall");
+    for (const auto& m : results) {
+      std::printf("%-9s %8s %9.2f %9.2f %8.3f %9.3f %8.1f %10.1f %9.3f %8.2f %8.3f %8d %9.1f\n", m.planner.c_str(),
+                  m.reached_goal ? "yes" : m.ending.c_str(), m.p_pmax_w, m.p_tmax_w, m.e_y_rms_m, m.e_vx_rms_m_s,
+                  m.plan_time_ms, m.duration_s, m.energy_wh, m.violation_s, m.min_soc, m.replans,
+                  m.sim_time_s / std::max(1e-9, m.wall_time_s));
+    }
+    if (results.size() > 1) {
+      std::printf("the paper's Table I: energy P_pmax 198.9 W, P_tmax 202.52 W, e_y 0.10 m, e_vx 0.05 m/s; "
+                  "Xu et al. P_pmax 235.8 W, Li et al. 234.7 W\n");
+    }
+  }
+  if (!options.out_dir.empty() && report_command(options.out_dir) != 0) {
+    std::fprintf(stderr, "rtgnav mission: the plots were not drawn (see above); the data is in %s\n", options.out_dir.c_str());
+  }
+  bool all_reached = true;
+  for (const auto& m : results) all_reached = all_reached && m.reached_goal;
+  return all_reached ? 0 : 3;  // 3: a run ended without reaching the goal
+}
+
+// The scenario, and --out's directory with the terrain for the plots: every error before
+// any run starts.
+ScenarioWorld prepare(const MissionCommandOptions& options) {
+  ScenarioWorld world = load_scenario_world(options.scenario);
+  if (!options.out_dir.empty()) {
+    std::filesystem::create_directories(options.out_dir);
+    write_terrain(options.out_dir + "/terrain.csv", world.terrain.grid, world.start, world.goal);
+  }
+  return world;
+}
+
 }  // namespace
 
 int mission_command(const MissionCommandOptions& options) {
   try {
-    const ScenarioWorld world = load_scenario_world(options.scenario);  // every error before the simulation
+    const ScenarioWorld world = prepare(options);
     std::vector<planner::PlannerMode> modes;
     if (options.planner == "all") {
       modes = {planner::PlannerMode::Energy, planner::PlannerMode::Baseline, planner::PlannerMode::SpeedCap};
     } else {
       modes = {planner::parse_planner_mode(options.planner)};
-    }
-    if (!options.out_dir.empty()) {
-      std::filesystem::create_directories(options.out_dir);
-      write_terrain(options.out_dir + "/terrain.csv", world.terrain.grid, world.start, world.goal);
     }
     const terrain::SurfaceMapper truth(world.terrain.grid, rover_footprint(world.power.rover));
     MissionOptions run;
@@ -105,47 +153,35 @@ int mission_command(const MissionCommandOptions& options) {
     run.enable_dds = options.dds;
     run.log_level = options.log_level;
     run.work_dir = options.out_dir.empty() ? std::filesystem::temp_directory_path().string() : options.out_dir;
-    std::vector<MissionMetrics> results;
+    std::vector<std::pair<MissionMetrics, MissionLog>> runs;
     for (const auto mode : modes) {
-      const MissionLog log = run_mission(options.scenario, world, mode, run);
+      MissionLog log = run_mission(options.scenario, world, mode, run);
       MissionMetrics metrics = evaluate_mission(log, truth, world.power);
       metrics.planner = planner::to_string(mode);
-      if (!options.out_dir.empty()) {
-        write_series(options.out_dir + "/" + metrics.planner + ".csv", log, truth, world.power);
-      }
-      results.push_back(metrics);
+      runs.emplace_back(std::move(metrics), std::move(log));
     }
-    std::string json = results.size() == 1 ? to_json(results[0]) : "[";
-    if (results.size() > 1) {
-      for (size_t i = 0; i < results.size(); ++i) json += (i ? ", " : "") + to_json(results[i]);
-      json += "]";
-    }
-    if (!options.out_dir.empty()) std::ofstream(options.out_dir + "/metrics.json") << json << '\n';
-    if (options.json) {
-      std::printf("%s\n", json.c_str());
-    } else {
-      std::printf("%s: %s\n%-9s %8s %9s %9s %8s %9s %8s %10s %9s %8s %8s %8s %9s\n", options.scenario.c_str(),
-                  world.name.c_str(), "planner", "reached", "P_pmax_W", "P_tmax_W", "e_y_m", "e_vx_m/s", "plan_ms",
-                  "duration_s", "energy_Wh", "viol_s", "min_soc", "replans", "sim/wall");
-      for (const auto& m : results) {
-        std::printf("%-9s %8s %9.2f %9.2f %8.3f %9.3f %8.1f %10.1f %9.3f %8.2f %8.3f %8d %9.1f\n", m.planner.c_str(),
-                    m.reached_goal ? "yes" : m.ending.c_str(), m.p_pmax_w, m.p_tmax_w, m.e_y_rms_m, m.e_vx_rms_m_s,
-                    m.plan_time_ms, m.duration_s, m.energy_wh, m.violation_s, m.min_soc, m.replans,
-                    m.sim_time_s / std::max(1e-9, m.wall_time_s));
-      }
-      if (results.size() > 1) {
-        std::printf("the paper's Table I: energy P_pmax 198.9 W, P_tmax 202.52 W, e_y 0.10 m, e_vx 0.05 m/s; "
-                    "Xu et al. P_pmax 235.8 W, Li et al. 234.7 W\n");
-      }
-    }
-    if (!options.out_dir.empty() && report_command(options.out_dir) != 0) {
-      std::fprintf(stderr, "rtgnav mission: the plots were not drawn (see above); the data is in %s\n", options.out_dir.c_str());
-    }
-    bool all_reached = true;
-    for (const auto& m : results) all_reached = all_reached && m.reached_goal;
-    return all_reached ? 0 : 3;  // 3: a run ended without reaching the goal
+    return report(options, world, runs);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "rtgnav mission: %s\n", error.what());
+    return 1;
+  }
+}
+
+int evaluate_command(const MissionCommandOptions& options, const WatchOptions& watch) {
+  try {
+    const ScenarioWorld world = prepare(options);
+    const terrain::SurfaceMapper truth(world.terrain.grid, rover_footprint(world.power.rover));
+    WatchOptions run = watch;
+    run.progress = !options.json && isatty(STDERR_FILENO);
+    run.label = options.planner;
+    MissionLog log = watch_mission(world, run);
+    MissionMetrics metrics = evaluate_mission(log, truth, world.power);
+    metrics.planner = options.planner;
+    std::vector<std::pair<MissionMetrics, MissionLog>> runs;
+    runs.emplace_back(std::move(metrics), std::move(log));
+    return report(options, world, runs);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "rtgnav evaluate: %s\n", error.what());
     return 1;
   }
 }

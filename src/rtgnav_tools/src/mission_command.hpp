@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "mission_runner.hpp"
+
 namespace rtgnav_tools {
 
 struct MissionCommandOptions {
@@ -15,5 +17,9 @@ struct MissionCommandOptions {
 };
 // `rtgnav mission`: returns the process exit code.
 int mission_command(const MissionCommandOptions& options);
+
+// `rtgnav evaluate`: the same metrics and files for a graph running elsewhere (launched,
+// split over processes), watched over DDS; options.planner only labels the run.
+int evaluate_command(const MissionCommandOptions& options, const WatchOptions& watch);
 
 }  // namespace rtgnav_tools

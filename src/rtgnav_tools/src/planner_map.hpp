@@ -10,9 +10,6 @@
 
 namespace rtgnav_tools {
 
-// The true terrain's heights every resolution_m (the planner's map, the mission's prior).
-rtgnav::terrain::TerrainGrid resampled(const rtgnav::terrain::TerrainGrid& truth, double resolution_m);
-
 rtgnav::terrain::TerrainGrid planner_map(const rtgnav::terrain::TerrainGrid& truth,
                                          const rtgnav::power::RoverParameters& rover, double resolution_m = 0.2);
 

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -52,6 +53,7 @@ void start(Child& child) {
     if (getppid() != parent) _exit(1);
     dup2(fds[1], STDOUT_FILENO);
     dup2(fds[1], STDERR_FILENO);
+    for (const auto& [name, value] : child.description->environment) setenv(name.c_str(), value.c_str(), 1);
     std::vector<char*> argv;
     for (auto& arg : child.argv) argv.push_back(arg.data());
     argv.push_back(nullptr);
@@ -103,7 +105,9 @@ class Supervisor {
       if (!description.components.empty()) {
         const std::string path = options.run_dir + "/" + description.label + ".components.yaml";
         std::ofstream(path) << components_manifest(description.components);
-        child.argv.insert(child.argv.begin() + 1, {"--components", path});
+        // Before any --ros-args (after a launch-prefix and the container's own args).
+        const auto ros_args = std::find(child.argv.begin(), child.argv.end(), "--ros-args");
+        child.argv.insert(ros_args, {"--components", path});
       }
       children_.push_back(std::move(child));
     }

@@ -162,3 +162,25 @@ TEST_F(LaunchFileTest, ErrorsNameTheFileLineAndWhatIsWrong) {
     EXPECT_NE(error.find(c.error), std::string::npos) << "wanted '" << c.error << "', got '" << error << "'";
   }
 }
+
+TEST_F(LaunchFileTest, EnvironmentAndLaunchPrefixWrapTheProcess) {
+  const std::string path = write("prefix.launch.yaml", R"yaml(launch:
+- node:
+    pkg: rtgnav_core
+    exec: talker
+    env: [{name: OMP_WAIT_POLICY, value: passive}]
+    launch-prefix: nice -n 10
+)yaml");
+  const LaunchDescription launch = load_launch_file(path, {});
+  ASSERT_EQ(launch.processes.size(), 1u);
+  const ProcessDescription& talker = launch.processes[0];
+  EXPECT_EQ(fs::path(talker.executable).filename(), "nice");
+  ASSERT_GE(talker.arguments.size(), 3u);
+  EXPECT_EQ(talker.arguments[0], "-n");
+  EXPECT_EQ(talker.arguments[1], "10");
+  EXPECT_EQ(fs::path(talker.arguments[2]).filename(), "talker");
+  EXPECT_EQ(talker.environment, (std::vector<std::pair<std::string, std::string>>{{"OMP_WAIT_POLICY", "passive"}}));
+  EXPECT_NE(error_of("launch:\n- node: {pkg: rtgnav_core, exec: talker, launch-prefix: no_such_wrapper}\n")
+                .find("launch-prefix 'no_such_wrapper' is not on PATH"),
+            std::string::npos);
+}

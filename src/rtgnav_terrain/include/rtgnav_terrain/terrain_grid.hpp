@@ -64,4 +64,8 @@ class TerrainGrid {
   std::map<std::string, Layer> layers_;
 };
 
+// The grid's elevation sampled (bilinearly) on a grid of another resolution over the same
+// extent: a coarse prior DEM from the true terrain, or the planner's map.
+TerrainGrid resampled(const TerrainGrid& grid, double resolution_m);
+
 }  // namespace rtgnav::terrain

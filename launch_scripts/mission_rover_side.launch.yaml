@@ -1,0 +1,46 @@
+# The rover's side of the mission graph, each component a process of its own: the
+# simulator (the rover itself, with /clock), perception and the power budget. Included by
+# mission_split.launch.yaml and mission_two_hosts.launch.yaml (side:=rover); on its own:
+#   rtgnav launch launch_scripts/mission_rover_side.launch.yaml [scenario:=FILE]
+launch:
+- arg: {name: scenario, default: "$(dirname)/../config/scenarios/mission_small.yaml",
+        description: "the scenario file: terrain, rover, power, start; every component reads it"}
+- arg: {name: planner, default: energy, description: "energy | baseline | speedcap"}
+- arg: {name: tracking, default: power_aware, description: "the NMPC's mode: power_aware | paper"}
+- arg: {name: real_time_factor, default: "1.0", description: "simulated seconds per wall second"}
+- arg: {name: map_size, default: "[30.0, 16.0]", description: "perception's map extent [x, y] in m: the scenario's terrain.size_m"}
+- let: {name: config, value: "$(dirname)/../config"}
+- node:
+    pkg: rtgnav_sim
+    exec: terrain_sim
+    name: terrain_sim
+    # Idle OpenMP workers sleep instead of spinning: a spinning one takes the CPU the
+    # other processes (the 20 Hz controller) need.
+    env: [{name: OMP_WAIT_POLICY, value: passive}]
+    on_exit: shutdown
+    param:
+    - {name: scenario_file, value: $(var scenario)}
+    - {name: sim.publish_clock, value: true}
+    - {name: sim.real_time_factor, value: $(var real_time_factor)}
+    - {name: sim.publish_prior_map, value: true}
+    - {name: use_sim_time, value: true}
+- node:
+    pkg: rtgnav_perception
+    exec: terrain_perception
+    name: terrain_perception
+    # Below the simulator and the controller: a plan or a scan may wait, a control step not.
+    launch-prefix: nice -n 10
+    respawn: true
+    param:
+    - {from: $(var config)/perception.yaml}
+    - {name: map.size_m, value: $(var map_size)}
+    - {name: prior.topic, value: /terrain/prior}
+    - {name: use_sim_time, value: true}
+- node:
+    pkg: rtgnav_power
+    exec: power_budget
+    name: power_budget
+    respawn: true
+    param:
+    - {name: power_config_file, value: $(var scenario)}
+    - {name: use_sim_time, value: true}
