@@ -52,7 +52,7 @@ if(BUILD_TESTING)
   find_package(rtgnav_testing REQUIRED)
   add_executable(test_terrain_perception_component test/test_terrain_perception_component.cpp)
   target_link_libraries(test_terrain_perception_component PRIVATE rtgnav_testing::rtgnav_testing
-    rtgnav_sim::rtgnav_sim rtgnav_msgs::rtgnav_msgs sensor_msgs::sensor_msgs nav_msgs::nav_msgs std_msgs::std_msgs
+    rtgnav_terrain::rtgnav_terrain_messages rtgnav_sim::rtgnav_sim rtgnav_msgs::rtgnav_msgs sensor_msgs::sensor_msgs nav_msgs::nav_msgs std_msgs::std_msgs
     GTest::gtest_main)
   set_target_properties(test_terrain_perception_component PROPERTIES CXX_STANDARD 20)
   target_compile_options(test_terrain_perception_component PRIVATE -Wno-missing-field-initializers)

@@ -44,7 +44,7 @@ if(BUILD_TESTING)
 
   add_executable(test_terrain_sim_component test/test_terrain_sim_component.cpp)
   target_link_libraries(test_terrain_sim_component PRIVATE rtgnav_testing::rtgnav_testing rtgnav_power::rtgnav_power
-    rtgnav_terrain::rtgnav_terrain
+    rtgnav_terrain::rtgnav_terrain rtgnav_terrain::rtgnav_terrain_messages
     rtgnav_msgs::rtgnav_msgs geometry_msgs::geometry_msgs nav_msgs::nav_msgs sensor_msgs::sensor_msgs GTest::gtest_main)
   set_target_properties(test_terrain_sim_component PROPERTIES CXX_STANDARD 20)
   target_compile_options(test_terrain_sim_component PRIVATE -Wno-missing-field-initializers)

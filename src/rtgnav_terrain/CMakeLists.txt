@@ -35,4 +35,7 @@ if(BUILD_TESTING)
   add_executable(test_terrain test/test_surface_pose.cpp test/test_lunar_terrain.cpp test/test_heightmap_io.cpp)
   target_link_libraries(test_terrain PRIVATE rtgnav_terrain PNG::PNG GTest::gtest_main)  # tests write PNGs by hand
   gtest_discover_tests(test_terrain DISCOVERY_MODE PRE_TEST)
+  add_executable(test_terrain_map_message test/test_terrain_map_message.cpp)
+  target_link_libraries(test_terrain_map_message PRIVATE rtgnav_terrain_messages GTest::gtest_main)
+  gtest_discover_tests(test_terrain_map_message DISCOVERY_MODE PRE_TEST)
 endif()

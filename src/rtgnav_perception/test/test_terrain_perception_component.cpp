@@ -15,6 +15,7 @@
 #include "rtgnav_sim/lidar.hpp"
 #include "rtgnav_sim/point_cloud_message.hpp"
 #include "rtgnav_terrain/surface_pose.hpp"
+#include "rtgnav_terrain/terrain_map_message.hpp"
 #include "rtgnav_testing/component_fixture.hpp"
 #include "sensor_msgs/msg/point_cloud2.hpp"
 #include "std_msgs/msg/string.hpp"
@@ -117,6 +118,28 @@ TEST(TerrainPerceptionComponent, SurvivesBadCloudsAndKeepsPublishing) {
   const size_t before = map.count();
   fixture.advance(2s);
   EXPECT_GE(map.count(), before + 3) << "still publishing at 2 Hz";
+}
+
+TEST(TerrainPerceptionComponent, SeedsTheMapFromAPriorOnItsTopicAndRefusesAMalformedOne) {
+  ComponentFixture fixture(kComponent, {.parameters = {{"map.size_m", std::vector<double>{30.0, 30.0}},
+                                                       {"prior.topic", std::string("/terrain/prior")}}});
+  auto& map = fixture.record<rtgnav_msgs::msg::TerrainMap>("/terrain/map", rtgnav::TransientLocalQoS(1));
+  // A 1 m DEM of a 0.2 m/m ramp in y, as the simulator's sim.publish_prior_map sends it.
+  rtgnav::terrain::TerrainGrid prior = rtgnav::terrain::TerrainGrid::covering({0, 0}, {30, 30}, 1.0);
+  for (size_t row = 0; row < prior.rows(); ++row) {
+    for (size_t col = 0; col < prior.cols(); ++col) prior.height_at_node(col, row) = float(0.2 * prior.node_position(col, row).y());
+  }
+  rtgnav_msgs::msg::TerrainMap malformed = rtgnav::terrain::terrain_map_message(prior, {{"elevation", "m"}}, fixture.now().to_msg());
+  malformed.layers()[0].data().pop_back();
+  fixture.publish("/terrain/prior", malformed, rtgnav::TransientLocalQoS(1));
+  fixture.advance(100ms);
+  EXPECT_EQ(fixture.received_by_component("/terrain/prior"), 1u);
+  fixture.publish("/terrain/prior", rtgnav::terrain::terrain_map_message(prior, {{"elevation", "m"}}, fixture.now().to_msg()),
+                  rtgnav::TransientLocalQoS(1));
+  ASSERT_TRUE(map.wait_until([](const rtgnav_msgs::msg::TerrainMap& m) { return m.map_version() >= 1; }, 2s));
+  const auto grid = rtgnav::terrain::grid_from_message(*map.last());
+  for (const double y : {3.1, 14.9, 25.3}) EXPECT_NEAR(grid.height(12.0, y), 0.2 * y, 1e-3) << "y = " << y;
+  EXPECT_FLOAT_EQ(map.last()->observed_fraction(), 0.0f) << "a prior is not an observation";
 }
 
 }  // namespace

@@ -8,8 +8,10 @@
 #include "geometry_msgs/msg/twist.hpp"
 #include "nav_msgs/msg/odometry.hpp"
 #include "rtgnav_msgs/msg/power_sample.hpp"
+#include "rtgnav_msgs/msg/terrain_map.hpp"
 #include "rtgnav_power/motion_power.hpp"
 #include "rtgnav_terrain/heightmap_io.hpp"
+#include "rtgnav_terrain/terrain_map_message.hpp"
 #include "rtgnav_testing/component_fixture.hpp"
 #include "sensor_msgs/msg/point_cloud2.hpp"
 
@@ -177,6 +179,31 @@ TEST(TerrainSimComponent, ReadsAScenarioFileAndRejectsItsTypos) {
         << error.what();
   }
   std::remove(path.c_str());
+}
+
+TEST(TerrainSimComponent, SendsTheCoarsePriorDemWhenAsked) {
+  // A heightmap ramp, 0.1 m per m in x: the prior must sample it every 2 m.
+  rtgnav::terrain::TerrainGrid ramp = rtgnav::terrain::TerrainGrid::covering({0, 0}, {20, 20}, 0.2);
+  for (size_t row = 0; row < ramp.rows(); ++row) {
+    for (size_t col = 0; col < ramp.cols(); ++col) ramp.height_at_node(col, row) = float(0.1 * ramp.node_position(col, row).x());
+  }
+  const std::string path = "/tmp/rtgnav_sim_ramp_" + std::to_string(getpid()) + ".pgm";
+  rtgnav::terrain::save_heightmap(ramp, path, {2.0, 0.0});
+  ComponentFixture fixture(kComponent, flat_field({{"terrain.heightmap.file", path},
+                                                   {"terrain.heightmap.height_scale_m", 2.0},
+                                                   {"sim.publish_prior_map", true},
+                                                   {"mission.prior_map_resolution_m", 2.0}}));
+  std::remove(path.c_str());
+  auto& prior = fixture.record<rtgnav_msgs::msg::TerrainMap>("/terrain/prior", rtgnav::TransientLocalQoS(1));
+  ASSERT_TRUE(prior.wait_for(1, 100ms));
+  const auto grid = rtgnav::terrain::grid_from_message(*prior.last());
+  EXPECT_DOUBLE_EQ(grid.resolution_m(), 2.0);
+  EXPECT_EQ(grid.cols(), 11u);  // 20 m every 2 m
+  ASSERT_EQ(prior.last()->layers().size(), 1u);
+  for (size_t col = 0; col < grid.cols(); ++col) {
+    // 8-bit PGM: 2 m / 255 steps, so within 4 mm of the ramp.
+    EXPECT_NEAR(grid.height_at_node(col, 5), 0.1 * grid.node_position(col, 5).x(), 0.005) << "column " << col;
+  }
 }
 
 }  // namespace
