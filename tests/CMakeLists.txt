@@ -89,3 +89,12 @@ target_compile_definitions(test_mission_launch PRIVATE RTGNAV_EXE="${RTGNAV_EXE}
   RTGNAV_LAUNCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../launch_scripts"
   RTGNAV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config/scenarios")
 gtest_discover_tests(test_mission_launch DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "ROS_LOCALHOST_ONLY=1" TIMEOUT 600)
+
+# Two hosts in two network namespaces (root only; skipped otherwise), the link cut mid-run.
+add_executable(test_two_hosts launch/test_two_hosts.cpp)
+target_link_libraries(test_two_hosts PRIVATE rtgnav_testing::rtgnav_testing rtgnav_core::rtgnav_core GTest::gtest_main)
+target_compile_definitions(test_two_hosts PRIVATE RTGNAV_EXE="${RTGNAV_EXE}"
+  RTGNAV_LAUNCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../launch_scripts"
+  RTGNAV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config/scenarios"
+  RTGNAV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config")
+gtest_discover_tests(test_two_hosts DISCOVERY_MODE PRE_TEST TIMEOUT 400)

@@ -57,7 +57,7 @@ class TerrainSimComponent : public Node {
     limits.omega_max_rad_s = power_.rover.limits.omega_max_rad_s;
     limits.a_max_m_s2 = power_.rover.limits.a_lon_max_m_s2;
     limits.omegadot_max_rad_s2 = param<double>("sim.omegadot_max_rad_s2", 1.0);
-    limits.command_timeout_s = param<double>("sim.command_timeout_s", 0.5);
+    limits.command_timeout_s = command_timeout_s_ = param<double>("sim.command_timeout_s", 0.5);
     limits.slip_per_radian = param<double>("sim.slip_per_radian", 0.0);
     limits.drift_per_radian = param<double>("sim.drift_per_radian", 0.0);
     rover_ = std::make_unique<sim::RoverKinematics>(*mapper_, limits, start_x, start_y, start_yaw);
@@ -210,6 +210,17 @@ class TerrainSimComponent : public Node {
   void step() {
     const double t = seconds_since_start();
     rover_->step_to(t);
+    // The deadman, said once each way: a split graph that loses its controller (a link
+    // down, a process gone) shows why the rover stopped.
+    if (rover_->command_timed_out() != deadman_braking_) {
+      deadman_braking_ = !deadman_braking_;
+      if (deadman_braking_) {
+        RTGNAV_INFO(get_logger(), "deadman: no /cmd_vel for %.2f s: braking to a stop", command_timeout_s_);
+      } else if (deadman_braked_) {
+        RTGNAV_INFO(get_logger(), "/cmd_vel again: following the commands");
+      }
+      deadman_braked_ = deadman_braked_ || deadman_braking_;
+    }
     const auto& s = rover_->state();
     const Eigen::Vector3d panel_normal = s.surface.normal;
     const auto reading =
@@ -308,6 +319,9 @@ class TerrainSimComponent : public Node {
   std::shared_ptr<Publisher<sensor_msgs::msg::PointCloud2>> points_publisher_;
   std::shared_ptr<Publisher<rosgraph_msgs::msg::Clock>> clock_publisher_;
   std::shared_ptr<Publisher<rtgnav_msgs::msg::TerrainMap>> prior_publisher_;
+  double command_timeout_s_ = 0.5;
+  bool deadman_braking_ = true;  // no command yet: standing, nothing to say
+  bool deadman_braked_ = false;
   std::shared_ptr<Subscription<geometry_msgs::msg::Twist>> cmd_subscription_;
   std::shared_ptr<Timer> step_timer_, lidar_timer_, clock_timer_;
 };
