@@ -98,3 +98,6 @@ target_compile_definitions(test_two_hosts PRIVATE RTGNAV_EXE="${RTGNAV_EXE}"
   RTGNAV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config/scenarios"
   RTGNAV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config")
 gtest_discover_tests(test_two_hosts DISCOVERY_MODE PRE_TEST TIMEOUT 400)
+
+# rtgnav against a second DDS implementation (Eclipse Cyclone DDS).
+add_subdirectory(interop)

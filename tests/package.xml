@@ -20,6 +20,8 @@
   <test_depend>rtgnav_core</test_depend>
   <test_depend>rtgnav_testing</test_depend>
   <test_depend>rtgnav_tools</test_depend>
+  <test_depend>cyclonedds-dev</test_depend>
+  <test_depend>cyclonedds-tools</test_depend>
   <test_depend>libgtest-dev</test_depend>
 
   <export>
