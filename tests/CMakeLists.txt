@@ -72,7 +72,8 @@ target_compile_definitions(test_graph_tools PRIVATE
   RTGNAV_EXE="${RTGNAV_EXE}"
   RTGNAV_TALKER_EXE="${rtgnav_core_prefix}/lib/rtgnav_core/talker"
   RTGNAV_LISTENER_EXE="${rtgnav_core_prefix}/lib/rtgnav_core/listener"
-  RTGNAV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config/scenarios")
+  RTGNAV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config/scenarios"
+  RTGNAV_LAUNCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../launch_scripts")
 gtest_discover_tests(test_graph_tools DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "RTGNAV_INTERFACE_PATH=${interface_path};ROS_LOCALHOST_ONLY=1" TIMEOUT 120)
 

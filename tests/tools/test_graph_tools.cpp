@@ -166,3 +166,16 @@ TEST_F(GraphToolsTest, AMissionsTopicsNodesAndMessagesAsRos2ToolsWouldSeeThem) {
   EXPECT_NE(text.find("child_frame_id: base_link"), std::string::npos) << text;
   EXPECT_EQ(YAML::Load(text)["pose"]["covariance"].size(), 36u);
 }
+
+TEST_F(GraphToolsTest, TopicPubDrivesThePlannerOfALaunchedGraph) {
+  ChildProcess launch(RTGNAV_EXE, {"launch", RTGNAV_LAUNCH_DIR "/mission_composed.launch.yaml"});
+  const ToolRun pub = run_rtgnav({"topic", "pub", "/goal_pose", "geometry_msgs/msg/PoseStamped",
+                                  "{header: {frame_id: map}, pose: {position: {x: 24.0, y: 8.0}, orientation: {w: 1.0}}}",
+                                  "--once", "--wait-timeout", "30"});
+  EXPECT_EQ(pub.exit_code, 0) << pub.output;
+  EXPECT_EQ(pub.output.find("publishing anyway"), std::string::npos) << "the planner was not seen: " << pub.output;
+  EXPECT_TRUE(rtgnav_test::wait_until(
+      [&] { return launch.output().find("[planner]: planned") != std::string::npos; }, 30s))
+      << launch.output().substr(0, 4000);
+  EXPECT_EQ(launch.interrupt(30s), 0);
+}
