@@ -23,7 +23,7 @@ struct Scope {
 
 class LaunchFileReader {
  public:
-  explicit LaunchFileReader(LaunchDescription& out) : out_(out) {}
+  explicit LaunchFileReader(LaunchDescription& out, int depth = 0) : out_(out), depth_(depth) {}
 
   void read_file(const std::string& path, Scope scope, const std::map<std::string, std::string>& given) {
     if (!fs::exists(path)) throw LaunchFileError(path + ": no such launch file");
@@ -209,7 +209,10 @@ class LaunchFileReader {
       }
     }
     const fs::path path = fs::path(file).is_absolute() ? fs::path(file) : fs::path(file_).parent_path() / file;
-    LaunchFileReader(out_).read_file(path.string(), scope, arguments);
+    if (depth_ >= kMaxIncludeDepth) {
+      fail(body, "includes nested " + std::to_string(kMaxIncludeDepth) + " deep: a file that includes itself?");
+    }
+    LaunchFileReader(out_, depth_ + 1).read_file(path.string(), scope, arguments);
   }
 
   std::string executable(const YAML::Node& body, const std::string& package, const std::string& exec) const {
@@ -374,7 +377,9 @@ class LaunchFileReader {
     out_.processes.push_back(std::move(process));
   }
 
+  static constexpr int kMaxIncludeDepth = 20;
   LaunchDescription& out_;
+  int depth_;
   std::string file_;
 };
 

@@ -155,6 +155,7 @@ TEST_F(LaunchFileTest, ErrorsNameTheFileLineAndWhatIsWrong) {
       {"launch:\n- node: {exec: talker}\n", "bad.launch.yaml:2: 'node' needs 'pkg'"},
       {"launch:\n- include: {file: missing.launch.yaml}\n", "missing.launch.yaml: no such launch file"},
       {"nodes: []\n", "bad.launch.yaml:1: a launch file is one key, 'launch:'"},
+      {"launch:\n- include: {file: bad.launch.yaml}\n", "includes nested 20 deep: a file that includes itself?"},
       {"launch:\n- node: {pkg: rtgnav_core, exec: talker\n", "bad.launch.yaml:3: not YAML"},
   };
   for (const Case& c : cases) {
