@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -18,7 +19,22 @@ GraphSession open_graph_session(double spin_time_s) {
   node_options.context = session.context;
   node_options.use_global_arguments = false;
   session.node = std::make_shared<rtgnav::Node>("_rtgnav_cli_" + std::to_string(getpid()), node_options);
-  std::this_thread::sleep_for(std::chrono::duration<double>(spin_time_s));
+  // At least spin_time_s, then on while discovery still brings news (a participant's
+  // endpoints and its ros_discovery_info come in over a second or so), 3 s more at most.
+  using Clock = std::chrono::steady_clock;
+  auto last_change = std::make_shared<std::atomic<int64_t>>(Clock::now().time_since_epoch().count());
+  const size_t callback = session.context->graph().add_change_callback(
+      [last_change] { last_change->store(Clock::now().time_since_epoch().count()); });
+  const auto start = Clock::now();
+  const auto at_least = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(spin_time_s));
+  const auto at_most = at_least + std::chrono::seconds(3);
+  const auto quiet = std::chrono::milliseconds(500);
+  while (Clock::now() < at_most) {
+    const auto changed = Clock::time_point(Clock::duration(last_change->load()));
+    if (Clock::now() >= at_least && Clock::now() - changed >= quiet) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  session.context->graph().remove_change_callback(callback);
   return session;
 }
 

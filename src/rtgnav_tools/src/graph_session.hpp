@@ -23,7 +23,8 @@ struct GraphSession {
   std::shared_ptr<rtgnav::Node> node;  // "_rtgnav_cli_<pid>": hidden, as ros2's CLI nodes
 };
 
-// Joins the graph and waits spin_time_s for discovery.
+// Joins the graph and waits for discovery: spin_time_s, then until the graph has been
+// still for 0.5 s (3 s more at most).
 GraphSession open_graph_session(double spin_time_s);
 
 // "chatter" -> "/chatter"; an invalid name is a ToolError.

@@ -131,9 +131,17 @@ MissionLog watch_mission(const ScenarioWorld& world, const WatchOptions& options
   if (options.send_goal) recorder.send_goal(world);
 
   MissionEndings endings(world, options.stuck_after_s, now_s());
-  double next_check_s = now_s() + 0.5;
+  double next_check_s = now_s() + 0.5, last_sim_s = now_s(), last_advance_wall_s = wall_s();
   while (context->ok()) {
     executor.spin_once(Duration::from_seconds(0.05));
+    if (now_s() > last_sim_s) {
+      last_sim_s = now_s();
+      last_advance_wall_s = wall_s();
+    } else if (wall_s() - last_advance_wall_s > options.graph_wait_s) {
+      // The graph went away (or its simulator): no clock will end this mission.
+      throw std::runtime_error("the graph's /clock stopped at " + std::to_string(last_sim_s) + " s for " +
+                               std::to_string(int(options.graph_wait_s)) + " s of wall time");
+    }
     if (now_s() < next_check_s) continue;
     next_check_s = now_s() + 0.5;
     if (options.progress && !log.odometry.empty()) {

@@ -32,14 +32,16 @@ struct WatchOptions {
   bool progress = false;
   double stuck_after_s = 60.0;
   bool send_goal = true;          // false: someone else sends it (rtgnav topic pub /goal_pose ...)
-  double graph_wait_s = 60.0;     // longest wall time to wait for the planner and odometry
+  double graph_wait_s = 60.0;     // longest wall time to wait for the planner and odometry,
+                                  // and for /clock to move on once it ran
   std::string label = "energy";   // for the progress line
 };
 
 // A mission whose components run elsewhere (rtgnav launch, one process or many): the
 // `mission` node joins the graph over DDS, follows /clock, sends the scenario's goal once
 // a planner subscribes to /goal_pose and odometry flows, and records until an ending.
-// Throws std::runtime_error when no graph shows up within graph_wait_s.
+// Throws std::runtime_error when no graph shows up within graph_wait_s, or its clock
+// stands still that long (the graph went away).
 MissionLog watch_mission(const ScenarioWorld& world, const WatchOptions& options);
 
 }  // namespace rtgnav_tools

@@ -42,7 +42,17 @@ void log(const char* level, const std::string& label, const std::string& message
   std::fflush(stdout);
 }
 
+enum class Output { Data, Nothing, Closed };
+
+Output pump(Child& child);
+
 void start(Child& child) {
+  if (child.output_fd >= 0) {  // a respawn: what the last instance left in its pipe first
+    while (pump(child) == Output::Data) {
+    }
+    if (child.output_fd >= 0) close(child.output_fd);
+    child.output_fd = -1;
+  }
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   const pid_t parent = getpid();
@@ -70,8 +80,6 @@ void start(Child& child) {
   child.respawn_at.reset();
   log("INFO", child.description->label, "process started with pid [" + std::to_string(pid) + "]");
 }
-
-enum class Output { Data, Nothing, Closed };
 
 // Prints what the child wrote, line by line with its label.
 Output pump(Child& child) {
