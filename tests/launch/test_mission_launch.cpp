@@ -47,11 +47,11 @@ TEST(MissionLaunch, ComposedAndSplitBothReachTheGoalWithPlansWithinTheCap) {
     EXPECT_LT((*run)["e_y_rms_m"].as<double>(), 0.08);
   }
   // The same mission either way, within what real time leaves to chance (durations of
-  // 33-65 s were seen for either).
+  // 30-68 s were seen for either).
   EXPECT_NEAR(split["p_pmax_w"].as<double>(), composed["p_pmax_w"].as<double>(), 4.0);
   const double ratio = split["duration_s"].as<double>() / composed["duration_s"].as<double>();
-  EXPECT_GT(ratio, 0.5);
-  EXPECT_LT(ratio, 2.0);
+  EXPECT_GT(ratio, 1.0 / 3.0);
+  EXPECT_LT(ratio, 3.0);
 }
 
 TEST(MissionLaunch, EvaluateGivesUpWhenTheGraphGoesAway) {
