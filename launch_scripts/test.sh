@@ -17,12 +17,16 @@ set +e
   --ctest-args --output-on-failure
 test_rc=$?
 set -e
-"${RTGNAV_COLCON[@]}" test-result --verbose | tee log/test-result.txt || true
+set +e
+"${RTGNAV_COLCON[@]}" test-result --verbose | tee log/test-result.txt
+result_rc=${PIPESTATUS[0]}  # non-zero when any test failed, whatever the summary's wording
+set -e
 
 summary=$(grep -E '^Summary: ' log/test-result.txt | tail -1)
 total=$(sed -nE 's/^Summary: ([0-9]+) tests.*/\1/p' <<<"$summary")
-errors=$(sed -nE 's/.* ([0-9]+) errors.*/\1/p' <<<"$summary")
-failures=$(sed -nE 's/.* ([0-9]+) failures.*/\1/p' <<<"$summary")
+# "1 failure" but "2 failures": the plural is optional.
+errors=$(sed -nE 's/.* ([0-9]+) errors?,.*/\1/p' <<<"$summary")
+failures=$(sed -nE 's/.* ([0-9]+) failures?,.*/\1/p' <<<"$summary")
 skipped=$(sed -nE 's/.* ([0-9]+) skipped.*/\1/p' <<<"$summary")
 total=${total:-0}; errors=${errors:-0}; failures=${failures:-0}; skipped=${skipped:-0}
 failed=$(( errors + failures ))
@@ -32,7 +36,7 @@ if [ "$total" -eq 0 ]; then
   echo "test.sh: no test ran" >&2
   exit 1
 fi
-if [ "$failed" -ne 0 ] || [ "$test_rc" -ne 0 ]; then
-  echo "test.sh: tests failed (colcon test exit code $test_rc)" >&2
+if [ "$failed" -ne 0 ] || [ "$test_rc" -ne 0 ] || [ "$result_rc" -ne 0 ]; then
+  echo "test.sh: tests failed (colcon test exit code $test_rc, test-result $result_rc)" >&2
   exit 1
 fi
