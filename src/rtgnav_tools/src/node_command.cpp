@@ -1,8 +1,10 @@
 #include "node_command.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <set>
+#include <thread>
 
 #include "graph_session.hpp"
 
@@ -28,9 +30,14 @@ int info(const NodeCommandOptions& options) {
   rtgnav::GraphCache& graph = session.context->graph();
   bool found = false;
   std::string seen;
-  for (const auto& node : graph.node_names()) {
-    found = found || node.fully_qualified() == wanted;
-    if (!hidden(node)) seen += (seen.empty() ? "" : ", ") + node.fully_qualified();
+  // A node asked for by name may be a moment behind the rest of discovery: 3 s more for it.
+  for (int i = 0; !found && i <= 60; ++i) {
+    if (i > 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    seen.clear();
+    for (const auto& node : graph.node_names()) {
+      found = found || node.fully_qualified() == wanted;
+      if (!hidden(node)) seen += (seen.empty() ? "" : ", ") + node.fully_qualified();
+    }
   }
   if (!found) {
     throw ToolError("unknown node '" + wanted + "' (nodes on the graph: " + (seen.empty() ? "none" : seen) + ")");

@@ -70,7 +70,12 @@ int list(const TopicOptions& options) {
 int info(const TopicOptions& options) {
   const std::string topic = absolute_topic_name(options.topic);
   GraphSession session = open_graph_session(options.spin_time_s);
-  const auto endpoints = others_endpoints(session.context->graph(), topic);
+  // A topic asked for by name may be a moment behind the rest of discovery: 3 s more for it.
+  auto endpoints = others_endpoints(session.context->graph(), topic);
+  for (int i = 0; endpoints.empty() && i < 60; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    endpoints = others_endpoints(session.context->graph(), topic);
+  }
   if (endpoints.empty()) throw ToolError("unknown topic '" + topic + "': no publisher or subscription on the graph");
   std::set<std::string> types;
   for (const auto& endpoint : endpoints) types.insert(endpoint.type_name);
