@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -75,15 +76,7 @@ class ChildProcess {
   // Sends SIGINT and waits for the exit; returns the exit status (-1 when it had to be killed).
   int interrupt(std::chrono::milliseconds grace = std::chrono::seconds(5)) {
     kill(pid_, SIGINT);
-    const auto end = std::chrono::steady_clock::now() + grace;
-    int status = 0;
-    while (std::chrono::steady_clock::now() < end) {
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        exited_ = true;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+    if (const auto status = reaped_within(grace)) return *status;
     kill(pid_, SIGKILL);
     waitpid(pid_, nullptr, 0);
     exited_ = true;
@@ -92,15 +85,7 @@ class ChildProcess {
 
   // Waits for the child to exit by itself; its exit status, or -1 (killed) after the timeout.
   int wait_for_exit(std::chrono::milliseconds timeout = std::chrono::seconds(30)) {
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    int status = 0;
-    while (std::chrono::steady_clock::now() < end) {
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        exited_ = true;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+    if (const auto status = reaped_within(timeout)) return *status;
     return interrupt();
   }
 
@@ -112,6 +97,20 @@ class ChildProcess {
   }
 
  private:
+  // The exit status (-1 for a signal) once the child has exited, if it does within `timeout`.
+  std::optional<int> reaped_within(std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    int status = 0;
+    while (std::chrono::steady_clock::now() < end) {
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        exited_ = true;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return std::nullopt;
+  }
+
   pid_t pid_ = -1;
   bool exited_ = false;
   std::string output_path_;
