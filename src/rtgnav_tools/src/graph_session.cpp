@@ -6,6 +6,7 @@
 #include <chrono>
 #include <thread>
 
+#include "joined.hpp"
 #include "rtgnav_core/names.hpp"
 
 namespace rtgnav_tools {
@@ -48,21 +49,28 @@ std::string absolute_topic_name(const std::string& name) {
   return absolute;
 }
 
-std::optional<std::string> find_topic_type(rtgnav::GraphCache& graph, const std::string& topic, double wait_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
-  while (true) {
-    const auto topics = graph.topic_names_and_types();
-    if (const auto found = topics.find(topic); found != topics.end() && !found->second.empty()) {
-      if (found->second.size() > 1) {
-        std::string types;
-        for (const auto& type : found->second) types += (types.empty() ? "" : ", ") + type;
-        throw ToolError("topic '" + topic + "' has more than one type (" + types + "): give the one to use");
-      }
-      return *found->second.begin();
-    }
-    if (std::chrono::steady_clock::now() >= deadline) return std::nullopt;
+bool wait_for(const std::function<bool()>& condition, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
+  return true;
+}
+
+std::optional<std::string> find_topic_type(rtgnav::GraphCache& graph, const std::string& topic, double wait_s) {
+  std::set<std::string> types;
+  wait_for([&] {
+    const auto topics = graph.topic_names_and_types();
+    const auto found = topics.find(topic);
+    if (found != topics.end()) types = found->second;
+    return !types.empty();
+  }, wait_s);
+  if (types.empty()) return std::nullopt;
+  if (types.size() > 1) {
+    throw ToolError("topic '" + topic + "' has more than one type (" + joined(types) + "): give the one to use");
+  }
+  return *types.begin();
 }
 
 rtgnav::QoS qos_matching_publishers(rtgnav::GraphCache& graph, const std::string& topic) {

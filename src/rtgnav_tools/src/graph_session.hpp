@@ -3,6 +3,7 @@
 // discovery wait the ros2 CLI calls --spin-time.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -26,6 +27,13 @@ struct GraphSession {
 // Joins the graph and waits for discovery: spin_time_s, then until the graph has been
 // still for 0.5 s (3 s more at most).
 GraphSession open_graph_session(double spin_time_s);
+
+// Polls condition() every 50 ms until it holds (true) or timeout_s passes (false).
+bool wait_for(const std::function<bool()>& condition, double timeout_s);
+
+// What a named topic or node gets on top of the discovery wait: it may be a moment behind
+// the rest of the graph.
+constexpr double kNamedEntityWait_s = 3.0;
 
 // "chatter" -> "/chatter"; an invalid name is a ToolError.
 std::string absolute_topic_name(const std::string& name);

@@ -82,12 +82,17 @@ int main(int argc, char** argv) {
   auto* nmpc = bench->add_subcommand("nmpc", "NMPC solve times over a long closed loop (N_p = 20 and 40)");
   nmpc->add_flag("--json", json, "one JSON object");
 
+  // topic and node: a verb each, and the discovery wait before or after it.
+  auto graph_command = [&](const char* name, const char* description, double& spin_time_s) {
+    auto* command = app.add_subcommand(name, description);
+    command->require_subcommand(1);
+    command->fallthrough();  // --spin-time after the verb too
+    command->add_option("--spin-time", spin_time_s, "seconds to wait for discovery first (default 1)")
+        ->check(CLI::NonNegativeNumber);
+    return command;
+  };
   rtgnav_tools::TopicOptions topic;
-  auto* topic_cmd = app.add_subcommand("topic", "topics on the ROS graph, as ros2 topic");
-  topic_cmd->require_subcommand(1);
-  topic_cmd->fallthrough();  // --spin-time after the verb too
-  topic_cmd->add_option("--spin-time", topic.spin_time_s, "seconds to wait for discovery first (default 1)")
-      ->check(CLI::NonNegativeNumber);
+  auto* topic_cmd = graph_command("topic", "topics on the ROS graph, as ros2 topic", topic.spin_time_s);
   auto* topic_list = topic_cmd->add_subcommand("list", "the topics");
   topic_list->add_flag("-t,--show-types", topic.show_types, "with their types");
   auto* topic_info = topic_cmd->add_subcommand("info", "a topic's type, publishers and subscriptions");
@@ -131,11 +136,7 @@ int main(int argc, char** argv) {
   }
 
   rtgnav_tools::NodeCommandOptions node;
-  auto* node_cmd = app.add_subcommand("node", "nodes on the ROS graph, as ros2 node");
-  node_cmd->require_subcommand(1);
-  node_cmd->fallthrough();
-  node_cmd->add_option("--spin-time", node.spin_time_s, "seconds to wait for discovery first (default 1)")
-      ->check(CLI::NonNegativeNumber);
+  auto* node_cmd = graph_command("node", "nodes on the ROS graph, as ros2 node", node.spin_time_s);
   auto* node_list = node_cmd->add_subcommand("list", "the nodes");
   node_list->add_flag("-a,--all", node.all, "hidden nodes too");
   auto* node_info = node_cmd->add_subcommand("info", "a node's publishers and subscriptions");

@@ -1,12 +1,11 @@
 #include "node_command.hpp"
 
-#include <chrono>
 #include <cstdio>
 #include <map>
 #include <set>
-#include <thread>
 
 #include "graph_session.hpp"
+#include "joined.hpp"
 
 namespace rtgnav_tools {
 namespace {
@@ -28,19 +27,18 @@ int info(const NodeCommandOptions& options) {
                                  ? options.node_name : "/" + options.node_name;
   GraphSession session = open_graph_session(options.spin_time_s);
   rtgnav::GraphCache& graph = session.context->graph();
-  bool found = false;
-  std::string seen;
-  // A node asked for by name may be a moment behind the rest of discovery: 3 s more for it.
-  for (int i = 0; !found && i <= 60; ++i) {
-    if (i > 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::set<std::string> seen;
+  const bool found = wait_for([&] {
     seen.clear();
+    bool there = false;
     for (const auto& node : graph.node_names()) {
-      found = found || node.fully_qualified() == wanted;
-      if (!hidden(node)) seen += (seen.empty() ? "" : ", ") + node.fully_qualified();
+      there = there || node.fully_qualified() == wanted;
+      if (!hidden(node)) seen.insert(node.fully_qualified());
     }
-  }
+    return there;
+  }, kNamedEntityWait_s);
   if (!found) {
-    throw ToolError("unknown node '" + wanted + "' (nodes on the graph: " + (seen.empty() ? "none" : seen) + ")");
+    throw ToolError("unknown node '" + wanted + "' (nodes on the graph: " + (seen.empty() ? "none" : joined(seen)) + ")");
   }
   std::map<std::string, std::set<std::string>> subscribers, publishers;  // topic -> types
   for (const auto& [topic, types] : graph.topic_names_and_types()) {
@@ -53,9 +51,7 @@ int info(const NodeCommandOptions& options) {
   for (const auto* section : {&subscribers, &publishers}) {
     std::printf("  %s:\n", section == &subscribers ? "Subscribers" : "Publishers");
     for (const auto& [topic, types] : *section) {
-      std::string joined;
-      for (const auto& type : types) joined += (joined.empty() ? "" : ", ") + type;
-      std::printf("    %s: %s\n", topic.c_str(), joined.c_str());
+      std::printf("    %s: %s\n", topic.c_str(), joined(types).c_str());
     }
   }
   std::printf("  Service Servers:\n\n  Service Clients:\n\n  Action Servers:\n\n  Action Clients:\n\n");

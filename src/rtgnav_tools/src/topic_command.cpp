@@ -1,7 +1,6 @@
 #include "topic_command.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +9,7 @@
 #include <thread>
 
 #include "graph_session.hpp"
+#include "joined.hpp"
 #include "rtgnav_core/executor.hpp"
 #include "rtgnav_core/message_yaml.hpp"
 #include "rtgnav_core/names.hpp"
@@ -58,9 +58,7 @@ int list(const TopicOptions& options) {
     if (others_endpoints(session.context->graph(), topic).empty()) continue;
     std::string line = topic;
     if (options.show_types) {
-      std::string joined;
-      for (const auto& type : types) joined += (joined.empty() ? "" : ", ") + type;
-      line += " [" + joined + "]";
+      line += " [" + joined(types) + "]";
     }
     std::printf("%s\n", line.c_str());
   }
@@ -70,18 +68,12 @@ int list(const TopicOptions& options) {
 int info(const TopicOptions& options) {
   const std::string topic = absolute_topic_name(options.topic);
   GraphSession session = open_graph_session(options.spin_time_s);
-  // A topic asked for by name may be a moment behind the rest of discovery: 3 s more for it.
-  auto endpoints = others_endpoints(session.context->graph(), topic);
-  for (int i = 0; endpoints.empty() && i < 60; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    endpoints = others_endpoints(session.context->graph(), topic);
-  }
+  std::vector<rtgnav::EndpointInfo> endpoints;
+  wait_for([&] { return !(endpoints = others_endpoints(session.context->graph(), topic)).empty(); }, kNamedEntityWait_s);
   if (endpoints.empty()) throw ToolError("unknown topic '" + topic + "': no publisher or subscription on the graph");
   std::set<std::string> types;
   for (const auto& endpoint : endpoints) types.insert(endpoint.type_name);
-  std::string joined;
-  for (const auto& type : types) joined += (joined.empty() ? "" : ", ") + type;
-  std::printf("Type: %s\n", joined.c_str());
+  std::printf("Type: %s\n", joined(types).c_str());
   for (const bool publishers : {true, false}) {
     const auto count = std::count_if(endpoints.begin(), endpoints.end(),
                                      [&](const auto& e) { return e.is_publisher == publishers; });
@@ -105,10 +97,12 @@ int info(const TopicOptions& options) {
 // The topic's type: given, or from the graph (waiting for it up to the timeout, if any).
 std::string resolve_type(GraphSession& session, const std::string& topic, const TopicOptions& options) {
   if (!options.type.empty()) return rtgnav::normalize_message_type(options.type);
-  const auto found = find_topic_type(session.context->graph(), topic, std::max(options.timeout_s, 0.0));
+  const double wait_s = std::max(options.timeout_s, kNamedEntityWait_s);
+  const auto found = find_topic_type(session.context->graph(), topic, wait_s);
   if (!found) {
     throw ToolError("topic '" + topic + "' is not on the graph (nothing seen in " +
-                    seconds_text(options.spin_time_s + options.timeout_s) + "); give its type to wait for it: rtgnav topic " + options.verb + " " + topic + " pkg/msg/Type");
+                    seconds_text(options.spin_time_s + wait_s) + "); give its type to wait for it: rtgnav topic " +
+                    options.verb + " " + topic + " pkg/msg/Type");
   }
   return *found;
 }
@@ -128,9 +122,8 @@ void check_field_path(rtgnav::MessageDefinitions& definitions, std::string type,
     const auto field = std::find_if(definition.fields.begin(), definition.fields.end(),
                                     [&](const auto& f) { return f.name == name; });
     if (field == definition.fields.end()) {
-      std::string names;
-      for (const auto& f : definition.fields) names += (names.empty() ? "" : ", ") + f.name;
-      throw ToolError("--field: " + type + " has no field '" + name + "' (it has: " + names + ")");
+      throw ToolError("--field: " + type + " has no field '" + name + "' (it has: " +
+                      joined(definition.fields, [](const auto& f) { return f.name; }) + ")");
     }
     if (field->type != rtgnav::FieldType::Message && &name != &path.back()) {
       throw ToolError("--field: '" + name + "' is a " + rtgnav::field_type_name(field->type) + ", it has no fields");
@@ -284,18 +277,14 @@ int pub(const TopicOptions& options) {
   QoS qos(1);
   qos.transient_local();
   auto publisher = session.node->create_generic_publisher(topic, type, with_overrides(qos, options));
-  const size_t wait_for = options.wait_matching > 0 ? options.wait_matching : options.once ? 1 : 0;
-  if (wait_for > 0) {
-    std::printf("Waiting for at least %zu matching subscription(s)...\n", wait_for);
+  const size_t subscriptions = options.wait_matching > 0 ? options.wait_matching : options.once ? 1 : 0;
+  if (subscriptions > 0) {
+    std::printf("Waiting for at least %zu matching subscription(s)...\n", subscriptions);
     std::fflush(stdout);
-    const auto start = Clock::now();
-    while (session.context->ok() && publisher->get_subscription_count() < wait_for &&
-           seconds_since(start) < options.wait_timeout_s) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    if (publisher->get_subscription_count() < wait_for) {
+    if (!wait_for([&] { return !session.context->ok() || publisher->get_subscription_count() >= subscriptions; },
+                  options.wait_timeout_s)) {
       std::fprintf(stderr, "rtgnav topic pub: %zu of %zu subscriptions matched in %.1f s; publishing anyway\n",
-                   publisher->get_subscription_count(), wait_for, options.wait_timeout_s);
+                   publisher->get_subscription_count(), subscriptions, options.wait_timeout_s);
     }
   }
   YAML::Emitter flow;
