@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "joined.hpp"
 #include "rtgnav_core/component.hpp"
 #include "rtgnav_core/install_prefixes.hpp"
 
@@ -23,7 +24,8 @@ struct Scope {
 
 class LaunchFileReader {
  public:
-  explicit LaunchFileReader(LaunchDescription& out, int depth = 0) : out_(out), depth_(depth) {}
+  LaunchFileReader(LaunchDescription& out, std::set<std::string>& declared, int depth = 0)
+      : out_(out), declared_(declared), depth_(depth) {}
 
   void read_file(const std::string& path, Scope scope, const std::map<std::string, std::string>& given) {
     if (!fs::exists(path)) throw LaunchFileError(path + ": no such launch file");
@@ -54,9 +56,7 @@ class LaunchFileReader {
     for (const auto& entry : node) {
       const std::string key = entry.first.as<std::string>();
       if (known.count(key) == 0) {
-        std::string names;
-        for (const auto& k : known) names += (names.empty() ? "" : ", ") + k;
-        fail(entry.first, "unknown attribute '" + key + "' of '" + tag + "' (known: " + names + ")");
+        fail(entry.first, "unknown attribute '" + key + "' of '" + tag + "' (known: " + joined(known) + ")");
       }
     }
   }
@@ -147,10 +147,12 @@ class LaunchFileReader {
       if (tag == "arg") {
         check_attributes(body, tag, {"name", "default", "description"});
         const std::string name = required_text(body, "name", tag, scope);
+        declared_.insert(name);
         if (const auto found = given.find(name); found != given.end()) {
           scope.variables[name] = found->second;
         } else if (scope.variables.count(name) > 0) {
-          // Already set by the including file: as in ROS 2, a default does not override it.
+          // Set on the command line or by an including file: as in ROS 2, a default does
+          // not override it.
         } else if (body["default"]) {
           scope.variables[name] = text(body["default"], scope);
         } else {
@@ -212,13 +214,13 @@ class LaunchFileReader {
     if (depth_ >= kMaxIncludeDepth) {
       fail(body, "includes nested " + std::to_string(kMaxIncludeDepth) + " deep: a file that includes itself?");
     }
-    LaunchFileReader(out_, depth_ + 1).read_file(path.string(), scope, arguments);
+    LaunchFileReader(out_, declared_, depth_ + 1).read_file(path.string(), scope, arguments);
   }
 
   std::string executable(const YAML::Node& body, const std::string& package, const std::string& exec) const {
     const std::string prefix = rtgnav::find_package_prefix(package);
     if (prefix.empty()) fail(body, "package '" + package + "' is not installed (did you source install/setup.bash?)");
-    for (const fs::path candidate : {fs::path(prefix) / "lib" / package / exec, fs::path(prefix) / "bin" / exec}) {
+    for (const fs::path& candidate : {fs::path(prefix) / "lib" / package / exec, fs::path(prefix) / "bin" / exec}) {
       if (fs::exists(candidate)) return candidate.string();
     }
     fail(body, "package '" + package + "' has no executable '" + exec + "' (looked in " + prefix + "/lib/" + package +
@@ -354,9 +356,8 @@ class LaunchFileReader {
       ComposableNodeDescription component;
       component.plugin = required_text(node, "plugin", "composable_node", scope);
       if (known_classes.count(component.plugin) == 0) {
-        std::string names;
-        for (const auto& name : known_classes) names += (names.empty() ? "" : ", ") + name;
-        fail(node["plugin"], "unknown plugin '" + component.plugin + "': not in the component index (known: " + names + ")");
+        fail(node["plugin"], "unknown plugin '" + component.plugin + "': not in the component index (known: " +
+                                 joined(known_classes) + ")");
       }
       component.name = node["name"] ? text(node["name"], scope) : "";
       component.node_namespace =
@@ -379,6 +380,7 @@ class LaunchFileReader {
 
   static constexpr int kMaxIncludeDepth = 20;
   LaunchDescription& out_;
+  std::set<std::string>& declared_;  // every arg name of the file and its includes
   int depth_;
   std::string file_;
 };
@@ -386,8 +388,19 @@ class LaunchFileReader {
 }  // namespace
 
 LaunchDescription load_launch_file(const std::string& path, const std::map<std::string, std::string>& arguments) {
+  // Command-line arguments are launch configurations of the whole launch, as in ROS 2: an
+  // included file's arg sees them too, so a top file need not declare its includes' args.
+  Scope scope;
+  scope.variables = arguments;
+  std::set<std::string> declared;
   LaunchDescription description;
-  LaunchFileReader(description).read_file(path, Scope{}, arguments);
+  LaunchFileReader(description, declared).read_file(path, scope, {});
+  for (const auto& [name, value] : arguments) {
+    if (declared.count(name) == 0) {
+      throw LaunchFileError(path + ": launch argument '" + name + "' is declared by no arg of this file or its includes (" +
+                            (declared.empty() ? std::string("none") : joined(declared)) + ")");
+    }
+  }
   return description;
 }
 

@@ -58,7 +58,10 @@ struct LaunchDescription {
   std::vector<ProcessDescription> processes;  // in the order they start
 };
 
-// Reads `path` with the launch arguments given as name:=value on the command line.
+// Reads `path` with the launch arguments given as name:=value on the command line. As in
+// ROS 2 they hold for the whole launch: an included file's arg takes one too (unless the
+// include passes that arg itself). One that no arg of the file or its includes declares is
+// a LaunchFileError.
 LaunchDescription load_launch_file(const std::string& path, const std::map<std::string, std::string>& arguments);
 
 // The --components file a component_container reads for a node_container's nodes.

@@ -136,6 +136,28 @@ TEST_F(LaunchFileTest, IncludesPassArgumentsAndContainersCarryTheirComponents) {
   EXPECT_NE(manifest.find("use_intra_process_comms: false"), std::string::npos) << manifest;
 }
 
+TEST_F(LaunchFileTest, CommandLineArgumentsReachIncludedFilesAndMustBeDeclared) {
+  write("side.launch.yaml", R"yaml(launch:
+- arg: {name: rate, default: "1.0"}
+- arg: {name: who, default: nobody}
+- node: {pkg: rtgnav_core, exec: talker, name: $(var who), param: [{name: period_s, value: $(var rate)}]}
+)yaml");
+  const std::string top = write("top.launch.yaml", R"yaml(launch:
+- include: {file: side.launch.yaml, arg: [{name: who, value: speaker}]}
+)yaml");
+  // rate from the command line reaches the included file; who, passed by the include, wins.
+  const LaunchDescription launch = load_launch_file(top, {{"rate", "0.25"}, {"who", "ignored"}});
+  ASSERT_EQ(launch.processes.size(), 1u);
+  EXPECT_EQ(joined(launch.processes[0].arguments), "--ros-args -r __node:=speaker -p period_s:=0.25");
+  try {
+    load_launch_file(top, {{"rat", "0.25"}});
+    FAIL() << "an argument no file declares was accepted";
+  } catch (const LaunchFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("launch argument 'rat' is declared by no arg of this file or its includes (rate, who)"),
+              std::string::npos) << e.what();
+  }
+}
+
 TEST_F(LaunchFileTest, ErrorsNameTheFileLineAndWhatIsWrong) {
   struct Case {
     std::string text, error;
