@@ -266,7 +266,7 @@ class PlannerComponent : public Node {
 
   // The rover's footprint on a map (the grid must outlive the mapper).
   terrain::SurfaceMapper mapper_on(const terrain::TerrainGrid& grid) const {
-    return terrain::SurfaceMapper(grid, {power_.rover.footprint_length_m, power_.rover.footprint_width_m, 5, 7});
+    return terrain::SurfaceMapper(grid, {power_.rover.footprint_length_m, power_.rover.footprint_width_m});
   }
 
   power::PowerConfig power_;

@@ -49,7 +49,7 @@ class TerrainSimComponent : public Node {
     const double goal_y = param<double>("mission.goal.y_m", 45.0);
     make_terrain({{start_x, start_y}, {goal_x, goal_y}});
     mapper_ = std::make_unique<terrain::SurfaceMapper>(
-        terrain_.grid, terrain::FootprintSampling{power_.rover.footprint_length_m, power_.rover.footprint_width_m, 5, 7});
+        terrain_.grid, terrain::FootprintSampling{power_.rover.footprint_length_m, power_.rover.footprint_width_m});
     check_start(start_x, start_y, start_yaw);
 
     sim::KinematicsLimits limits;

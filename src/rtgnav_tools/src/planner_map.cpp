@@ -17,7 +17,7 @@ terrain::TerrainGrid planner_map(const terrain::TerrainGrid& truth, const power:
 }
 
 terrain::FootprintSampling rover_footprint(const power::RoverParameters& rover) {
-  return {rover.footprint_length_m, rover.footprint_width_m, 5, 7};
+  return {rover.footprint_length_m, rover.footprint_width_m};
 }
 
 }  // namespace rtgnav_tools
