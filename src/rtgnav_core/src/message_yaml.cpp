@@ -5,6 +5,7 @@
 #include <fastcdr/exceptions/Exception.h>
 #include <fastcdr/exceptions/NotEnoughMemoryException.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -194,13 +195,12 @@ class Encoder {
     if (given) {
       for (const auto& entry : value) {
         const std::string key = entry.first.as<std::string>();
-        bool known = false;
-        std::string names;
-        for (const FieldDefinition& field : definition.fields) {
-          known = known || field.name == key;
-          names += (names.empty() ? "" : ", ") + field.name;
+        const auto& fields = definition.fields;
+        if (std::none_of(fields.begin(), fields.end(), [&](const FieldDefinition& f) { return f.name == key; })) {
+          std::string names;
+          for (const FieldDefinition& field : fields) names += (names.empty() ? "" : ", ") + field.name;
+          throw MessageYamlError(where + ": " + type_name + " has no field '" + key + "' (it has: " + names + ")");
         }
-        if (!known) throw MessageYamlError(where + ": " + type_name + " has no field '" + key + "' (it has: " + names + ")");
       }
     }
     for (const FieldDefinition& field : definition.fields) {

@@ -46,10 +46,15 @@ enum class Output { Data, Nothing, Closed };
 
 Output pump(Child& child);
 
+// Prints what is in the child's pipe now (all of it: the child has ended).
+void drain(Child& child) {
+  while (child.output_fd >= 0 && pump(child) == Output::Data) {
+  }
+}
+
 void start(Child& child) {
   if (child.output_fd >= 0) {  // a respawn: what the last instance left in its pipe first
-    while (pump(child) == Output::Data) {
-    }
+    drain(child);
     if (child.output_fd >= 0) close(child.output_fd);
     child.output_fd = -1;
   }
@@ -168,8 +173,7 @@ class Supervisor {
       if (!child.running) continue;
       int status = 0;
       if (waitpid(child.pid, &status, WNOHANG) != child.pid) continue;
-      while (child.output_fd >= 0 && pump(child) == Output::Data) {
-      }
+      drain(child);
       child.running = false;
       const auto& description = *child.description;
       const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
