@@ -13,6 +13,7 @@ find_package(rosgraph_msgs REQUIRED)
 find_package(rmw_dds_common REQUIRED)
 find_package(std_msgs REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED)
 
 add_library(rtgnav_core SHARED
   src/clock.cpp
@@ -34,6 +35,7 @@ add_library(rtgnav_core SHARED
   src/publisher.cpp
   src/qos.cpp
   src/ros_args.cpp
+  src/security.cpp
   src/serialized_message.cpp
   src/signal_handling.cpp
   src/subscription.cpp
@@ -44,7 +46,7 @@ target_include_directories(rtgnav_core PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(rtgnav_core
   PUBLIC fastrtps fastcdr builtin_interfaces::builtin_interfaces rosgraph_msgs::rosgraph_msgs
-         rmw_dds_common::rmw_dds_common Threads::Threads yaml-cpp
+         rmw_dds_common::rmw_dds_common Threads::Threads yaml-cpp OpenSSL::Crypto
   PRIVATE ${CMAKE_DL_LIBS})
 
 include(cmake/rtgnav_components.cmake)

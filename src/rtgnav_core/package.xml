@@ -15,6 +15,7 @@
   <depend>std_msgs</depend>
   <depend>libfastrtps-dev</depend>
   <depend>libyaml-cpp-dev</depend>
+  <depend>libssl-dev</depend>
 
   <test_depend>libgtest-dev</test_depend>
   <test_depend>libbenchmark-dev</test_depend>

@@ -17,16 +17,20 @@ find_package(geometry_msgs REQUIRED)
 find_package(nav_msgs REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(LibXml2 REQUIRED)
 
 # The subcommands as a static library: the executable and the tests link the same code.
 add_library(rtgnav_tools_commands STATIC src/bench_perception.cpp src/bench_planner.cpp src/bench_nmpc.cpp
   src/plan_command.cpp src/planner_map.cpp src/scenario_world.cpp src/mission_command.cpp src/mission_runner.cpp src/mission_recorder.cpp
   src/mission_evaluator.cpp src/report_command.cpp src/graph_session.cpp src/topic_command.cpp src/node_command.cpp
-  src/launch_file.cpp src/process_supervisor.cpp src/launch_command.cpp)
+  src/launch_file.cpp src/process_supervisor.cpp src/launch_command.cpp
+  src/keystore.cpp src/security_policy.cpp src/security_command.cpp)
 target_include_directories(rtgnav_tools_commands PUBLIC src)
 target_link_libraries(rtgnav_tools_commands PUBLIC rtgnav_perception::rtgnav_perception rtgnav_sim::rtgnav_sim
   rtgnav_terrain::rtgnav_terrain rtgnav_planner::rtgnav_planner rtgnav_power::rtgnav_power rtgnav_nmpc::rtgnav_nmpc
-  rtgnav_core::rtgnav_core rtgnav_msgs::rtgnav_msgs geometry_msgs::geometry_msgs nav_msgs::nav_msgs yaml-cpp)
+  rtgnav_core::rtgnav_core rtgnav_msgs::rtgnav_msgs geometry_msgs::geometry_msgs nav_msgs::nav_msgs yaml-cpp
+  OpenSSL::Crypto LibXml2::LibXml2)
 add_executable(rtgnav src/main.cpp)
 target_link_libraries(rtgnav PRIVATE rtgnav_tools_commands CLI11::CLI11)
 install(TARGETS rtgnav DESTINATION bin)

@@ -20,6 +20,8 @@
   <depend>nav_msgs</depend>
   <depend>libcli11-dev</depend>
   <depend>libyaml-cpp-dev</depend>
+  <depend>libssl-dev</depend>
+  <depend>libxml2-dev</depend>
   <test_depend>libgtest-dev</test_depend>
 
   <export>

@@ -22,6 +22,7 @@
 #include "rosgraph_msgs/msg/clock.hpp"
 #include "rtgnav_core/graph.hpp"
 #include "rtgnav_core/qos.hpp"
+#include "rtgnav_core/security.hpp"
 #include "signal_handling.hpp"
 
 namespace fdds = eprosima::fastdds::dds;
@@ -178,8 +179,21 @@ void Context::create_participant() {
                        "' in the loaded Fast DDS profiles");
   }
   qos.name("rtgnav");
-  const std::string enclave = "enclave=/;";  // as rmw_fastrtps announces it
-  qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(enclave.begin(), enclave.end()));
+  ParticipantSecurity security;
+  SecuritySettings security_settings;
+  try {
+    security_settings = security_settings_from_environment(global_arguments_.enclave);
+    security = participant_security(security_settings);
+  } catch (const SecurityError& error) {
+    throw ContextError(error.what());
+  }
+  if (!security.warning.empty()) {
+    Logger("rtgnav.security", logging_).log(LogLevel::Warn, "%s", security.warning.c_str());
+  }
+  for (const auto& [name, value] : security.properties) qos.properties().properties().emplace_back(name, value);
+  enclave_ = security_settings.enclave;
+  const std::string user_data = "enclave=" + enclave_ + ";";  // as rmw_fastrtps announces it
+  qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(user_data.begin(), user_data.end()));
   if (discovery_range_ == DiscoveryRange::Localhost) {
     // What ROS_LOCALHOST_ONLY=1 makes rmw_fastrtps do: UDP on loopback only, plus shared memory.
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
@@ -191,10 +205,16 @@ void Context::create_participant() {
   participant_listener_ = std::make_unique<ParticipantListener>(*graph_);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos,
                                              participant_listener_.get(), fdds::StatusMask::none());
+  if (participant_ == nullptr && !security.properties.empty()) {
+    throw ContextError("Fast DDS could not create a secured participant for enclave '" + enclave_ + "' from " +
+                       security_settings.enclave_directory + " (see its log above): the permissions must grant " +
+                       "the certificate's subject, within their validity, on domain " + std::to_string(domain_id_));
+  }
   if (participant_ == nullptr) {
     throw ContextError("Fast DDS could not create a participant on domain " +
                        std::to_string(domain_id_) + " (see its log above)");
   }
+  secured_ = !security.properties.empty();
   dds_publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   dds_subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (dds_publisher_ == nullptr || dds_subscriber_ == nullptr) {

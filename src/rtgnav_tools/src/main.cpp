@@ -11,6 +11,8 @@
 //              | pub NAME TYPE 'yaml' [--rate R | --once]
 //   rtgnav node list [-a] | info NAME
 //   rtgnav launch FILE.launch.yaml [name:=value ...] [--print]
+//   rtgnav security create_keystore DIR | create_enclave DIR /name | create_permission DIR /name POLICY.xml
+//                   | generate_artifacts -k DIR [-p POLICY.xml] [-e /name] | list_enclaves DIR
 #include <CLI/CLI.hpp>
 
 #include "bench_nmpc.hpp"
@@ -21,6 +23,7 @@
 #include "launch_command.hpp"
 #include "node_command.hpp"
 #include "plan_command.hpp"
+#include "security_command.hpp"
 #include "topic_command.hpp"
 
 int main(int argc, char** argv) {
@@ -148,7 +151,31 @@ int main(int argc, char** argv) {
   launch_cmd->add_option("arguments", launch.arguments, "launch arguments, name:=value");
   launch_cmd->add_flag("--print", launch.print, "print each process's command line instead of running");
 
+  rtgnav_tools::SecurityCommandOptions security;
+  auto* security_cmd = app.add_subcommand("security", "DDS Security keystores, enclaves and permissions, as ros2 security");
+  security_cmd->require_subcommand(1);
+  auto* create_keystore = security_cmd->add_subcommand("create_keystore", "a new keystore: CA and signed governance");
+  auto* create_enclave = security_cmd->add_subcommand("create_enclave", "an enclave's key, certificate and permissions");
+  auto* create_permission = security_cmd->add_subcommand("create_permission", "an enclave's permissions from a policy");
+  auto* list_enclaves = security_cmd->add_subcommand("list_enclaves", "the enclaves of a keystore");
+  for (auto* verb : {create_keystore, create_enclave, create_permission, list_enclaves}) {
+    verb->add_option("ROOT", security.keystore, "the keystore directory")->required();
+  }
+  for (auto* verb : {create_enclave, create_permission}) {
+    verb->add_option("NAME", security.enclave, "the enclave, e.g. /rtgnav/planner")->required();
+  }
+  create_permission->add_option("POLICY_FILE_PATH", security.policy_file, "an SROS2 policy file")
+      ->required()->check(CLI::ExistingFile);
+  auto* generate = security_cmd->add_subcommand("generate_artifacts", "a keystore with the enclaves of policies");
+  generate->add_option("-k,--keystore-root-path", security.keystore, "the keystore directory")->required();
+  generate->add_option("-p,--policy-files", security.policy_files, "SROS2 policy files")->check(CLI::ExistingFile);
+  generate->add_option("-e,--enclaves", security.enclaves, "enclaves allowed everything");
+
   CLI11_PARSE(app, argc, argv);
+  if (*security_cmd) {
+    for (auto* verb : security_cmd->get_subcommands()) security.verb = verb->get_name();
+    return rtgnav_tools::security_command(security);
+  }
   if (*launch_cmd) return rtgnav_tools::launch_command(launch);
   if (*evaluate_cmd) return rtgnav_tools::evaluate_command(evaluate, watch);
   if (*topic_cmd) {

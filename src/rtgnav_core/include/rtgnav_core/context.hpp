@@ -8,7 +8,8 @@
 //                                      UDPv4 on 127.0.0.1 plus shared memory only
 //   FASTRTPS_DEFAULT_PROFILES_FILE     Fast DDS XML profiles (its default participant profile)
 //   RTGNAV_GID_SIZE=24                 ros_discovery_info for ROS 2 Humble peers (default 16)
-// and announces USER_DATA "enclave=/;" as rmw_fastrtps does.
+//   ROS_SECURITY_*                     DDS Security from an SROS2 keystore (security.hpp)
+// and announces USER_DATA "enclave=<enclave>;" as rmw_fastrtps does.
 #pragma once
 
 #include <array>
@@ -77,6 +78,10 @@ class Context : public std::enable_shared_from_this<Context> {
   DiscoveryRange discovery_range() const { return discovery_range_; }
   const ContextOptions& options() const { return options_; }
   const RosArgs& global_arguments() const { return global_arguments_; }
+  // The enclave (ROS_SECURITY_ENCLAVE_OVERRIDE, --enclave, else "/") and whether the
+  // participant runs with DDS Security.
+  const std::string& enclave() const { return enclave_; }
+  bool secured() const { return secured_; }
 
   // The DDS topic for a ROS topic of message type T (registering T on first use).
   template <typename T>
@@ -121,6 +126,8 @@ class Context : public std::enable_shared_from_this<Context> {
   int domain_id_ = 0;
   size_t gid_size_ = 16;
   DiscoveryRange discovery_range_ = DiscoveryRange::Subnet;
+  std::string enclave_ = "/";
+  bool secured_ = false;
   std::unique_ptr<eprosima::fastdds::dds::DomainParticipantListener> participant_listener_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* dds_publisher_ = nullptr;
