@@ -14,11 +14,19 @@ launch:
 - arg: {name: tracking, default: power_aware, description: "the NMPC's mode: power_aware | paper"}
 - arg: {name: real_time_factor, default: "1.0", description: "simulated seconds per wall second"}
 - arg: {name: map_size, default: "[30.0, 16.0]", description: "perception's map extent [x, y] in m: the scenario's terrain.size_m"}
+- arg: {name: secure, default: "false",
+        description: "true: DDS Security (Enforce), each process in its enclave of config/security/policy.xml"}
+- arg: {name: keystore, default: "$(dirname)/../keystore",
+        description: "the SROS2 keystore: rtgnav security generate_artifacts -k DIR -p config/security/policy.xml"}
 - let: {name: config, value: "$(dirname)/../config"}
+- set_env: {name: ROS_SECURITY_ENABLE, value: $(var secure)}
+- set_env: {name: ROS_SECURITY_STRATEGY, value: Enforce}
+- set_env: {name: ROS_SECURITY_KEYSTORE, value: $(var keystore)}
 - node_container:
     pkg: rtgnav_core
     exec: component_container
     name: mission
+    ros_args: "--enclave /rtgnav/mission"
     # Idle OpenMP workers sleep instead of spinning: a spinning one takes the CPU the
     # other processes (the 20 Hz controller) need.
     env: [{name: OMP_WAIT_POLICY, value: passive}]

@@ -9,11 +9,19 @@ launch:
 - arg: {name: tracking, default: power_aware, description: "the NMPC's mode: power_aware | paper"}
 - arg: {name: real_time_factor, default: "1.0", description: "simulated seconds per wall second"}
 - arg: {name: map_size, default: "[30.0, 16.0]", description: "perception's map extent [x, y] in m: the scenario's terrain.size_m"}
+- arg: {name: secure, default: "false",
+        description: "true: DDS Security (Enforce), each process in its enclave of config/security/policy.xml"}
+- arg: {name: keystore, default: "$(dirname)/../keystore",
+        description: "the SROS2 keystore: rtgnav security generate_artifacts -k DIR -p config/security/policy.xml"}
 - let: {name: config, value: "$(dirname)/../config"}
+- set_env: {name: ROS_SECURITY_ENABLE, value: $(var secure)}
+- set_env: {name: ROS_SECURITY_STRATEGY, value: Enforce}
+- set_env: {name: ROS_SECURITY_KEYSTORE, value: $(var keystore)}
 - node:
     pkg: rtgnav_planner
     exec: planner
     name: planner
+    ros_args: "--enclave /rtgnav/planner"
     # Below the simulator and the controller: a plan or a scan may wait, a control step not.
     launch-prefix: nice -n 10
     # Idle OpenMP workers sleep instead of spinning: a spinning one takes the CPU the
@@ -29,6 +37,7 @@ launch:
     pkg: rtgnav_nmpc
     exec: nmpc_tracker
     name: nmpc_tracker
+    ros_args: "--enclave /rtgnav/nmpc_tracker"
     respawn: true
     param:
     - {from: $(var config)/nmpc.yaml}

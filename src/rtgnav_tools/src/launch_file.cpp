@@ -20,6 +20,7 @@ namespace fs = std::filesystem;
 struct Scope {
   std::map<std::string, std::string> variables;
   std::string node_namespace = "/";
+  std::vector<std::pair<std::string, std::string>> environment;  // set_env: for the processes that follow
 };
 
 class LaunchFileReader {
@@ -161,6 +162,9 @@ class LaunchFileReader {
       } else if (tag == "let") {
         check_attributes(body, tag, {"name", "value"});
         scope.variables[required_text(body, "name", tag, scope)] = required_text(body, "value", tag, scope);
+      } else if (tag == "set_env") {
+        check_attributes(body, tag, {"name", "value"});
+        scope.environment.emplace_back(required_text(body, "name", tag, scope), required_text(body, "value", tag, scope));
       } else if (tag == "push-ros-namespace" || tag == "push_ros_namespace") {
         check_attributes(body, tag, {"namespace"});
         scope.node_namespace = joined_namespace(scope.node_namespace, required_text(body, "namespace", tag, scope));
@@ -173,7 +177,7 @@ class LaunchFileReader {
       } else if (tag == "group") {
         read_group(body, scope, given);
       } else {
-        fail(entry, "unknown tag '" + tag + "' (known: arg, let, node, node_container, include, group, push-ros-namespace)");
+        fail(entry, "unknown tag '" + tag + "' (known: arg, let, set_env, node, node_container, include, group, push-ros-namespace)");
       }
     }
   }
@@ -264,6 +268,7 @@ class LaunchFileReader {
       if (on_exit != "shutdown") fail(body["on_exit"], "on_exit: only 'shutdown' is known, not '" + on_exit + "'");
       process.required = true;
     }
+    process.environment = scope.environment;  // a node's own env comes after: it wins
     if (body["env"]) {
       if (!body["env"].IsSequence()) fail(body["env"], "'env' is a list of {name, value}");
       for (const YAML::Node& variable : body["env"]) {
@@ -274,6 +279,11 @@ class LaunchFileReader {
     }
     if (body["args"]) {
       std::istringstream words(text(body["args"], scope));
+      for (std::string word; words >> word;) process.arguments.push_back(word);
+    }
+    if (body["ros_args"]) {  // e.g. "--enclave /rtgnav/planner"; the launcher's own --ros-args follow
+      std::istringstream words(text(body["ros_args"], scope));
+      process.arguments.push_back("--ros-args");
       for (std::string word; words >> word;) process.arguments.push_back(word);
     }
   }
@@ -308,8 +318,8 @@ class LaunchFileReader {
   }
 
   void read_node(const YAML::Node& body, const Scope& scope, const std::string& source) {
-    check_attributes(body, "node", {"pkg", "exec", "name", "namespace", "param", "remap", "args", "respawn",
-                                    "respawn_delay", "on_exit", "output", "env", "launch-prefix"});
+    check_attributes(body, "node", {"pkg", "exec", "name", "namespace", "param", "remap", "args", "ros_args",
+                                    "respawn", "respawn_delay", "on_exit", "output", "env", "launch-prefix"});
     const std::string package = required_text(body, "pkg", "node", scope);
     const std::string exec = required_text(body, "exec", "node", scope);
     ProcessDescription process;
@@ -336,7 +346,7 @@ class LaunchFileReader {
 
   void read_container(const YAML::Node& body, const Scope& scope, const std::string& source) {
     check_attributes(body, "node_container", {"pkg", "exec", "name", "namespace", "composable_node", "args",
-                                              "respawn", "respawn_delay", "on_exit", "output", "env", "launch-prefix"});
+                                              "ros_args", "respawn", "respawn_delay", "on_exit", "output", "env", "launch-prefix"});
     ProcessDescription process;
     process.source = source;
     process.executable = executable(body, required_text(body, "pkg", "node_container", scope),

@@ -11,6 +11,8 @@
 //            composable_node: [{pkg: rtgnav_sim, plugin: rtgnav_sim::TerrainSimComponent,
 //            name: terrain_sim, param: [...], remap: [...],
 //            extra_arg: [{name: use_intra_process_comms, value: "true"}]}]}
+//            (nodes and containers also take ros_args: "--enclave /rtgnav/planner")
+//   - set_env: {name: ROS_SECURITY_ENABLE, value: $(var secure)}   (for the processes after it, in its scope)
 //   - include: {file: "$(dirname)/other.launch.yaml", arg: [{name: x, value: "1"}]}
 //   - group: {scoped: true, children: [{push-ros-namespace: {namespace: rover}}, ...]}
 //
