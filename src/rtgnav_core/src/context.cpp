@@ -270,6 +270,11 @@ fdds::Topic* Context::topic_for(const std::string& fully_qualified_topic,
   return topic;
 }
 
+std::string Context::permission_hint(const std::string& action) const {
+  if (!secured_) return "";
+  return " (DDS Security: do the permissions of enclave '" + enclave_ + "' allow it to " + action + " this topic?)";
+}
+
 void Context::add_intra_process_writer(const std::array<uint8_t, 16>& guid) {
   std::lock_guard<std::mutex> lock(intra_writers_mutex_);
   intra_writers_.push_back(guid);

@@ -49,8 +49,8 @@ PublisherBase::PublisherBase(std::shared_ptr<Context> context, const NodeName& n
     writer_ = context_->dds_publisher()->create_datawriter(topic, to_writer_qos(qos_), listener_.get(),
                                                            fdds::StatusMask::publication_matched());
     if (writer_ == nullptr) {
-      throw ContextError("cannot create a DDS writer for '" + topic_name_ + "' with QoS " +
-                         qos_.to_string());
+      throw ContextError("cannot create a DDS writer for '" + topic_name_ + "' with QoS " + qos_.to_string() +
+                         context_->permission_hint("publish"));
     }
     gid_ = to_gid(writer_->guid());
     if (use_intra_process_) context_->add_intra_process_writer(gid_);

@@ -48,8 +48,8 @@ void SubscriptionBase::start() {
         topic_, to_reader_qos(qos_), listener_.get(),
         fdds::StatusMask::data_available() << fdds::StatusMask::requested_incompatible_qos());
     if (reader_ == nullptr) {
-      throw ContextError("cannot create a DDS reader for '" + topic_name_ + "' with QoS " +
-                         qos_.to_string());
+      throw ContextError("cannot create a DDS reader for '" + topic_name_ + "' with QoS " + qos_.to_string() +
+                         context_->permission_hint("subscribe to"));
     }
     gid_ = to_gid(reader_->guid());
   }

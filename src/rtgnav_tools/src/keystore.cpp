@@ -81,7 +81,9 @@ void write_file(const fs::path& path, const std::string& content, bool secret = 
 void link(const fs::path& target, const fs::path& link_path) {
   std::error_code ignored;
   if (fs::is_symlink(link_path) || fs::exists(link_path)) fs::remove(link_path, ignored);
-  fs::create_symlink(fs::relative(target, link_path.parent_path()), link_path);
+  // Lexically, as SROS2's os.path.relpath: to identity_ca.cert.pem, not to what it links to.
+  const fs::path from = fs::absolute(link_path.parent_path()).lexically_normal();
+  fs::create_symlink(fs::absolute(target).lexically_normal().lexically_relative(from), link_path);
 }
 
 std::string pem_of(X509* certificate) {

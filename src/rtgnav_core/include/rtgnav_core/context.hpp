@@ -82,6 +82,8 @@ class Context : public std::enable_shared_from_this<Context> {
   // participant runs with DDS Security.
   const std::string& enclave() const { return enclave_; }
   bool secured() const { return secured_; }
+  // For an entity Fast DDS refused: "" unsecured, else which enclave's permissions to read.
+  std::string permission_hint(const std::string& action) const;
 
   // The DDS topic for a ROS topic of message type T (registering T on first use).
   template <typename T>
