@@ -169,8 +169,14 @@ void Context::create_participant() {
       factory->load_XML_profiles_file(options_.profiles_file) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
     throw ContextError("cannot load Fast DDS profiles file '" + options_.profiles_file + "'");
   }
-  // Start from Fast DDS's default participant QoS: it already holds the default profile
-  // of FASTRTPS_DEFAULT_PROFILES_FILE, if the environment names one.
+  // Start from Fast DDS's default participant QoS, with the default profile of
+  // FASTRTPS_DEFAULT_PROFILES_FILE if the environment names one. Fast DDS reads that file
+  // only in load_profiles() (which create_participant calls too late for us): without it the
+  // default QoS is the built-in one and the file is silently ignored.
+  if (factory->load_profiles() != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    throw ContextError("Fast DDS cannot load the profiles of FASTRTPS_DEFAULT_PROFILES_FILE='" +
+                       env("FASTRTPS_DEFAULT_PROFILES_FILE") + "' (see its log above)");
+  }
   fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
   if (!options_.participant_profile.empty() &&
       factory->get_participant_qos_from_profile(options_.participant_profile, qos) !=
