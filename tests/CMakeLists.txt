@@ -101,4 +101,15 @@ target_compile_definitions(test_two_hosts PRIVATE RTGNAV_EXE="${RTGNAV_EXE}"
 gtest_discover_tests(test_two_hosts DISCOVERY_MODE PRE_TEST TIMEOUT 400)
 
 # rtgnav against a second DDS implementation (Eclipse Cyclone DDS).
+# DDS Security between processes (the capture part needs root for its network namespace).
+add_executable(test_security security/test_security.cpp)
+target_link_libraries(test_security PRIVATE rtgnav_testing::rtgnav_testing GTest::gtest_main)
+target_compile_definitions(test_security PRIVATE RTGNAV_EXE="${RTGNAV_EXE}"
+  RTGNAV_TALKER_EXE="${rtgnav_core_prefix}/lib/rtgnav_core/talker"
+  RTGNAV_LISTENER_EXE="${rtgnav_core_prefix}/lib/rtgnav_core/listener"
+  RTGNAV_LAUNCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../launch_scripts"
+  RTGNAV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config"
+  RTGNAV_SECURITY_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/security")
+gtest_discover_tests(test_security DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "ROS_LOCALHOST_ONLY=1" TIMEOUT 300)
+
 add_subdirectory(interop)
