@@ -87,6 +87,7 @@ gtest_discover_tests(test_launch DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT 
 add_executable(test_mission_launch launch/test_mission_launch.cpp)
 target_link_libraries(test_mission_launch PRIVATE rtgnav_testing::rtgnav_testing rtgnav_core::rtgnav_core GTest::gtest_main)
 target_compile_definitions(test_mission_launch PRIVATE RTGNAV_EXE="${RTGNAV_EXE}"
+  RTGNAV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config"
   RTGNAV_LAUNCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../launch_scripts"
   RTGNAV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config/scenarios")
 gtest_discover_tests(test_mission_launch DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "ROS_LOCALHOST_ONLY=1" TIMEOUT 600)

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
+
 #include "rtgnav_testing/child_process.hpp"
 
 using namespace std::chrono_literals;
@@ -11,9 +13,16 @@ using rtgnav_test::ChildProcess;
 
 namespace {
 
-YAML::Node run_launched(const std::string& launch_file) {
-  ChildProcess launch(RTGNAV_EXE, {"launch", RTGNAV_LAUNCH_DIR "/" + launch_file});
-  ChildProcess evaluate(RTGNAV_EXE, {"evaluate", RTGNAV_SCENARIO_DIR "/mission_small.yaml", "--json", "--graph-wait", "60"});
+using Env = std::vector<std::pair<std::string, std::string>>;
+
+// Launches `launch_file` (with `arguments`) and `rtgnav evaluate` (in `evaluate_env`).
+YAML::Node run_launched(const std::string& launch_file, const std::vector<std::string>& arguments = {},
+                        const Env& evaluate_env = {}) {
+  std::vector<std::string> launch_args = {"launch", RTGNAV_LAUNCH_DIR "/" + launch_file};
+  launch_args.insert(launch_args.end(), arguments.begin(), arguments.end());
+  ChildProcess launch(RTGNAV_EXE, launch_args);
+  ChildProcess evaluate(RTGNAV_EXE, {"evaluate", RTGNAV_SCENARIO_DIR "/mission_small.yaml", "--json", "--graph-wait", "60"},
+                        evaluate_env);
   const int code = evaluate.wait_for_exit(240s);
   const std::string output = evaluate.output();
   EXPECT_EQ(launch.interrupt(30s), 0) << launch.output().substr(0, 4000);
@@ -27,32 +36,60 @@ YAML::Node run_launched(const std::string& launch_file) {
   return YAML::Load(output.substr(json));
 }
 
+// What a launched real-time run of the energy planner must give, composed or split.
+void expect_energy_mission(const YAML::Node& run) {
+  ASSERT_TRUE(run.IsMap());
+  EXPECT_TRUE(run["reached_goal"].as<bool>());
+  const double cap_w = run["power_limit_w"].as<double>();
+  // The energy planner's plans, on the true terrain: they are made on the perceived map,
+  // 1 W under the cap; in real time that map lags the rover more than in a composed
+  // mission, and 177.7-201.7 W were seen here (README). Within 1.5 % of the cap, and
+  // near it: the cap binds on mission_small's hill.
+  EXPECT_LE(run["p_pmax_w"].as<double>(), 1.015 * cap_w);
+  EXPECT_GE(run["p_pmax_w"].as<double>(), 0.85 * cap_w);
+  // The rover itself: in real time on two cores control steps come late and the rover
+  // draws 205-240 W at peaks (README, "Launch files"): only a bound against breakage.
+  EXPECT_LE(run["p_tmax_w"].as<double>(), 1.3 * cap_w);
+  EXPECT_LT(run["e_y_rms_m"].as<double>(), 0.15);  // 0.003-0.108 m seen in real time
+}
+
+// The same mission either way, within what real time leaves to chance (durations of
+// 30-80 s were seen for either).
+void expect_similar_durations(const YAML::Node& composed, const YAML::Node& split) {
+  if (!composed.IsMap() || !split.IsMap()) return;
+  const double ratio = split["duration_s"].as<double>() / composed["duration_s"].as<double>();
+  EXPECT_GT(ratio, 1.0 / 3.0);
+  EXPECT_LT(ratio, 3.0);
+}
+
 }  // namespace
 
 TEST(MissionLaunch, ComposedAndSplitBothReachTheGoalWithPlansWithinTheCap) {
   rtgnav_test::isolate_dds();
   const YAML::Node composed = run_launched("mission_composed.launch.yaml");
   const YAML::Node split = run_launched("mission_split.launch.yaml");
-  ASSERT_TRUE(composed.IsMap() && split.IsMap());
-  for (const YAML::Node* run : {&composed, &split}) {
-    EXPECT_TRUE((*run)["reached_goal"].as<bool>());
-    const double cap_w = (*run)["power_limit_w"].as<double>();
-    // The energy planner's plans, on the true terrain: they are made on the perceived map,
-    // 1 W under the cap; in real time that map lags the rover more than in a composed
-    // mission, and 177.7-201.7 W were seen here (README). Within 1.5 % of the cap, and
-    // near it: the cap binds on mission_small's hill.
-    EXPECT_LE((*run)["p_pmax_w"].as<double>(), 1.015 * cap_w);
-    EXPECT_GE((*run)["p_pmax_w"].as<double>(), 0.85 * cap_w);
-    // The rover itself: in real time on two cores control steps come late and the rover
-    // draws 205-240 W at peaks (README, "Launch files"): only a bound against breakage.
-    EXPECT_LE((*run)["p_tmax_w"].as<double>(), 1.3 * cap_w);
-    EXPECT_LT((*run)["e_y_rms_m"].as<double>(), 0.15);  // 0.003-0.108 m seen in real time
-  }
-  // The same mission either way, within what real time leaves to chance (durations of
-  // 30-80 s were seen for either).
-  const double ratio = split["duration_s"].as<double>() / composed["duration_s"].as<double>();
-  EXPECT_GT(ratio, 1.0 / 3.0);
-  EXPECT_LT(ratio, 3.0);
+  expect_energy_mission(composed);
+  expect_energy_mission(split);
+  expect_similar_durations(composed, split);
+}
+
+// secure:=true: every process in its enclave of config/security/policy.xml, Enforce; the
+// evaluator in /rtgnav/evaluate.
+TEST(MissionLaunch, SecuredComposedAndSplitRunsCompleteNormally) {
+  rtgnav_test::isolate_dds();
+  const std::string keystore = "/tmp/rtgnav_mission_keystore_" + std::to_string(getpid());
+  ChildProcess generate(RTGNAV_EXE, {"security", "generate_artifacts", "-k", keystore, "-p",
+                                     RTGNAV_CONFIG_DIR "/security/policy.xml"});
+  ASSERT_EQ(0, generate.wait_for_exit(60s)) << generate.output();
+  const Env evaluator = {{"ROS_SECURITY_ENABLE", "true"}, {"ROS_SECURITY_STRATEGY", "Enforce"},
+                         {"ROS_SECURITY_KEYSTORE", keystore}, {"ROS_SECURITY_ENCLAVE_OVERRIDE", "/rtgnav/evaluate"}};
+  const std::vector<std::string> secure = {"secure:=true", "keystore:=" + keystore};
+  const YAML::Node composed = run_launched("mission_composed.launch.yaml", secure, evaluator);
+  const YAML::Node split = run_launched("mission_split.launch.yaml", secure, evaluator);
+  expect_energy_mission(composed);
+  expect_energy_mission(split);
+  expect_similar_durations(composed, split);
+  std::filesystem::remove_all(keystore);
 }
 
 TEST(MissionLaunch, EvaluateGivesUpWhenTheGraphGoesAway) {
