@@ -5,10 +5,11 @@
      granted to every enclave by the generated permissions.
 
      One enclave per process: the five components each in their own (mission_split and
-     mission_two_hosts), all five in /rtgnav/mission (mission_composed's container and
-     `rtgnav mission`), and two for the tools: /rtgnav/evaluate (rtgnav evaluate: it
-     watches and sends the goal) and /rtgnav/tools (rtgnav topic/node: reads everything,
-     may send a goal). Make a keystore from it with
+     mission_two_hosts), all five in /rtgnav/mission (mission_composed's container),
+     all five and the evaluator in /rtgnav/mission_command (`rtgnav mission` on DDS: one
+     process), and two for the tools: /rtgnav/evaluate (rtgnav evaluate: it watches and
+     sends the goal) and /rtgnav/tools (rtgnav topic/node: reads everything, may send a
+     goal). Make a keystore from it with
        rtgnav security generate_artifacts -k keystore -p config/security/policy.xml -->
 <policy version="0.2.0" xmlns:xi="http://www.w3.org/2001/XInclude">
   <enclaves>
@@ -46,22 +47,19 @@
         <xi:include href="profiles/power_budget.xml"/>
       </profiles>
     </enclave>
+    <enclave path="/rtgnav/mission_command">
+      <profiles>
+        <xi:include href="profiles/terrain_sim.xml"/>
+        <xi:include href="profiles/terrain_perception.xml"/>
+        <xi:include href="profiles/planner.xml"/>
+        <xi:include href="profiles/nmpc_tracker.xml"/>
+        <xi:include href="profiles/power_budget.xml"/>
+        <xi:include href="profiles/evaluate.xml"/>
+      </profiles>
+    </enclave>
     <enclave path="/rtgnav/evaluate">
       <profiles>
-        <profile ns="/" node="rtgnav_evaluate">
-          <topics publish="ALLOW">
-            <topic>goal_pose</topic>
-          </topics>
-          <topics subscribe="ALLOW">
-            <topic>clock</topic>
-            <topic>odom</topic>
-            <topic>trajectory</topic>
-            <topic>power/measured</topic>
-            <topic>power/status</topic>
-            <topic>planner/status</topic>
-            <topic>nmpc_tracker/status</topic>
-          </topics>
-        </profile>
+        <xi:include href="profiles/evaluate.xml"/>
       </profiles>
     </enclave>
     <enclave path="/rtgnav/tools">

@@ -3,10 +3,13 @@
 //   CrossProcess/<bytes>        over DDS to an echo process and back, half the round trip
 //   FastDdsCrossProcess/<bytes> the same ping-pong with bare Fast DDS on both sides: the reference
 // Messages are sensor_msgs/PointCloud2 with a data blob of the given size. Every run stays
-// on loopback (UDP 127.0.0.1 + shared memory). Counters: p50_us, p90_us, p99_us.
+// on loopback (UDP 127.0.0.1 + shared memory). Counters: p50_us, p90_us, p99_us. With
+// ROS_SECURITY_* set, the rtgnav sides run secured (the cost of DDS Security, README).
 //
 //   rtgnav_core_bench [--benchmark_filter=...]        (the echo side runs as a child: --echo)
 #include <benchmark/benchmark.h>
+#include <cstdlib>
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -39,7 +42,9 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 const char* g_self = nullptr;  // argv[0], to start the echo child
-int g_domain = 1 + static_cast<int>(getpid() % 200);  // the echo child is told the parent's
+// ROS_DOMAIN_ID if set (a secured run's keystore names its domain), else one of our own;
+// the echo child is told the parent's.
+int g_domain = std::getenv("ROS_DOMAIN_ID") ? std::atoi(std::getenv("ROS_DOMAIN_ID")) : 1 + static_cast<int>(getpid() % 200);
 
 std::shared_ptr<Cloud> make_cloud(size_t bytes) {
   auto cloud = std::make_shared<Cloud>();

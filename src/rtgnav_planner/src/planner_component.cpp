@@ -4,7 +4,8 @@
 // status with its reason, never an empty or stale trajectory. It replans from the current
 // state on a new goal, when a new map puts an obstacle within the rover's half width of
 // the rest of the trajectory, when the rover strays from it by more than
-// replan_tracking_error_m, and when power_budget releases a hold; while a hold is
+// replan_tracking_error_m, and when power_budget releases a hold; a goal whose first plan
+// failed is tried again on each new map; while a hold is
 // requested it publishes a waiting trajectory at the current pose.
 #include <algorithm>
 #include <cmath>
@@ -65,7 +66,7 @@ class PlannerComponent : public Node {
             publish_status(Status::STATE_FAILED, std::string("bad terrain map: ") + error.what());
             return;
           }
-          if (pending_goal_) {
+          if (pending_goal_ || failed_goal_) {  // a goal that failed on the last map may not on this one
             plan();
           } else if (active_ && may_replan() && (corridor_blocked() || over_the_cap())) {
             plan();
@@ -96,6 +97,7 @@ class PlannerComponent : public Node {
           goal_ = goal;
           has_goal_ = true;
           pending_goal_ = true;
+          failed_goal_ = false;
           plan();
         });
   }
@@ -189,6 +191,7 @@ class PlannerComponent : public Node {
       publish_status(Status::STATE_WAITING, !map_ ? "no terrain map yet" : "no odometry yet");
       return;
     }
+    const bool no_trajectory_for_goal = pending_goal_ || failed_goal_;  // not a replan: nothing to follow
     pending_goal_ = false;
     try {
       const std::shared_ptr<const terrain::TerrainGrid> map = map_;  // alive for the mapper's references
@@ -218,11 +221,16 @@ class PlannerComponent : public Node {
       active_ = plan.trajectory;
       active_start_ = now();
       planned_clearance_ = clearance;
+      failed_goal_ = false;
       publish_status(Status::STATE_PLANNED, "", &plan);
       RTGNAV_INFO(get_logger(), "planned %.1f m in %.0f ms: %.1f s, peak %.1f W of %.1f W", plan.length_m,
                   plan.planning_time_ms, plan.duration_s, plan.planned_peak_w, plan.power_limit_w);
     } catch (const std::exception& error) {
       active_.reset();
+      // A goal's first plan that fails is tried again on the next map: the map fills in as
+      // the rover sees more (a start on cells not perceived yet). A replan that fails leaves
+      // the controller on the trajectory it has.
+      failed_goal_ = no_trajectory_for_goal;
       publish_status(Status::STATE_FAILED, error.what());
     }
   }
@@ -274,6 +282,7 @@ class PlannerComponent : public Node {
   planner::PlannerConfig config_;
   double power_sample_period_s_ = 0.1;
   double replan_tracking_error_m_ = 1.0, replan_min_interval_s_ = 1.0;
+  bool failed_goal_ = false;  // the goal's last plan failed: retry on the next map
   std::optional<planner::QuinticSpline<3>> active_;  // the trajectory being followed
   Time active_start_;
   bool has_goal_ = false, holding_ = false;

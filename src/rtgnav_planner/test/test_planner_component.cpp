@@ -120,7 +120,7 @@ TEST(PlannerComponent, PlansAroundTheWallAndPublishesTrajectoryPathAndStatus) {
   EXPECT_EQ(status.last()->trajectory_id(), t.trajectory_id());
 }
 
-TEST(PlannerComponent, AGoalInAnObstacleIsAFailureWithItsReasonAndNoTrajectory) {
+TEST(PlannerComponent, AGoalInAnObstacleIsAFailureWithItsReasonAndIsRetriedOnTheNextMap) {
   ComponentFixture fixture("rtgnav_planner::PlannerComponent");
   auto& trajectory = fixture.record<rtgnav_msgs::msg::SplineTrajectory>("/trajectory", rtgnav::TransientLocalQoS(1));
   auto& status = fixture.record<rtgnav_msgs::msg::PlannerStatus>("/planner/status", rtgnav::TransientLocalQoS(1));
@@ -135,6 +135,10 @@ TEST(PlannerComponent, AGoalInAnObstacleIsAFailureWithItsReasonAndNoTrajectory) 
   }, 2s));
   EXPECT_NE(status.last()->reason().find("is in an obstacle"), std::string::npos) << status.last()->reason();
   EXPECT_EQ(trajectory.count(), 0u) << "never an empty or stale trajectory";
+  // A new map without the obstacle: the failed goal is planned again, without a new goal.
+  fixture.publish("/terrain/map", open_map(), rtgnav::TransientLocalQoS(1));
+  ASSERT_TRUE(trajectory.wait_for(1, 5s)) << status.last()->reason();
+  EXPECT_EQ(status.last()->state(), rtgnav_msgs::msg::PlannerStatus_Constants::STATE_PLANNED);
 }
 
 TEST(PlannerComponent, AMalformedMapIsAFailureAndTheLastGoodMapStays) {

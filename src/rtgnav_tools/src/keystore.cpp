@@ -3,13 +3,14 @@
 #include <openssl/bn.h>
 #include <openssl/pem.h>
 #include <openssl/x509v3.h>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "rtgnav_core/names.hpp"
@@ -69,12 +70,17 @@ int domain_id() {
   throw KeystoreError("OpenSSL could not " + what + ": " + ossl::take_errors());
 }
 
+// A private key is created 0600 (never readable by others, not even for a moment).
 void write_file(const fs::path& path, const std::string& content, bool secret = false) {
-  {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out || !(out << content)) throw KeystoreError(path.string() + ": cannot be written");
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, secret ? 0600 : 0644);
+  bool written = fd >= 0 && (!secret || ::fchmod(fd, 0600) == 0);  // an existing file keeps its mode otherwise
+  for (size_t done = 0; written && done < content.size();) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    written = n > 0;
+    done += written ? static_cast<size_t>(n) : 0;
   }
-  if (secret) fs::permissions(path, fs::perms::owner_read | fs::perms::owner_write);
+  if (fd >= 0 && ::close(fd) != 0) written = false;
+  if (!written) throw KeystoreError(path.string() + ": cannot be written");
 }
 
 // A relative symlink, as SROS2 makes them (the keystore can be moved as a whole).

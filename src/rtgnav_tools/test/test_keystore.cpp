@@ -92,7 +92,7 @@ TEST_F(Keystore, TheOpensslCommandVerifiesItsCertificatesAndSignatures) {
 TEST_F(Keystore, PermissionsComeFromThePolicyAndLastAsLongAsTheCertificate) {
   sec::generate_artifacts(keystore_, {RTGNAV_CONFIG_DIR "/security/policy.xml"}, {"/extra"});
   const auto enclaves = sec::list_enclaves(keystore_);
-  EXPECT_EQ(9u, enclaves.size());
+  EXPECT_EQ(10u, enclaves.size());
   const std::string nmpc = read(enclave("/rtgnav/nmpc_tracker") / "permissions.xml");
   const std::string sim = read(enclave("/rtgnav/terrain_sim") / "permissions.xml");
   const auto sim_publish = sim.substr(sim.find("<publish>"), sim.find("</publish>") - sim.find("<publish>"));

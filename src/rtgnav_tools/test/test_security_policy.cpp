@@ -117,10 +117,11 @@ TEST(SecurityPolicy, TheShippedMissionPolicyGivesTheControllerAloneCmdVel) {
     const bool publishes_cmd_vel = std::find(publish.begin(), publish.end(), "rt/cmd_vel") != publish.end();
     if (publishes_cmd_vel) {
       ++publishers;
-      EXPECT_TRUE(enclave.enclave == "/rtgnav/nmpc_tracker" || enclave.enclave == "/rtgnav/mission") << enclave.enclave;
+      EXPECT_TRUE(enclave.enclave == "/rtgnav/nmpc_tracker" || enclave.enclave.rfind("/rtgnav/mission", 0) == 0)
+          << enclave.enclave;
     }
   }
-  EXPECT_EQ(2, publishers) << "the controller's own enclave and the composed container's";
+  EXPECT_EQ(3, publishers) << "the controller, the composed container, rtgnav mission";
 }
 
 void expect_error(const std::string& text, const std::string& expected) {
