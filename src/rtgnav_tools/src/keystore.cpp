@@ -11,7 +11,6 @@
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
-#include <sstream>
 
 #include "rtgnav_core/names.hpp"
 #include "rtgnav_core/openssl_handles.hpp"
@@ -92,12 +91,17 @@ void link(const fs::path& target, const fs::path& link_path) {
   fs::create_symlink(fs::absolute(target).lexically_normal().lexically_relative(from), link_path);
 }
 
+// What was written to a memory BIO.
+std::string text_of(BIO* memory) {
+  char* data = nullptr;
+  const long size = BIO_get_mem_data(memory, &data);
+  return std::string(data, static_cast<size_t>(size));
+}
+
 std::string pem_of(X509* certificate) {
   ossl::Bio out(BIO_new(BIO_s_mem()));
   if (!out || PEM_write_bio_X509(out.get(), certificate) != 1) openssl_failed("write a certificate");
-  char* data = nullptr;
-  const long size = BIO_get_mem_data(out.get(), &data);
-  return std::string(data, size);
+  return text_of(out.get());
 }
 
 std::string pem_of(EVP_PKEY* key) {
@@ -105,9 +109,7 @@ std::string pem_of(EVP_PKEY* key) {
   if (!out || PEM_write_bio_PrivateKey(out.get(), key, nullptr, nullptr, 0, nullptr, nullptr) != 1) {
     openssl_failed("write a private key");
   }
-  char* data = nullptr;
-  const long size = BIO_get_mem_data(out.get(), &data);
-  return std::string(data, size);
+  return text_of(out.get());
 }
 
 // DDS Security (9.3.1) asks for ECDSA on prime256v1.
@@ -165,9 +167,7 @@ void write_signed(const std::string& content, const fs::path& signed_path, const
   if (SMIME_write_PKCS7(out.get(), signature.get(), data_again.get(), flags) != 1) {
     openssl_failed("write " + signed_path.string());
   }
-  char* bytes = nullptr;
-  const long size = BIO_get_mem_data(out.get(), &bytes);
-  write_file(signed_path, std::string(bytes, size));
+  write_file(signed_path, text_of(out.get()));
 }
 
 std::string iso_time(const ASN1_TIME* time) {
