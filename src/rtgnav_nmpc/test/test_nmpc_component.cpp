@@ -19,6 +19,15 @@ namespace Tracking = rtgnav_msgs::msg::TrackingStatus_Constants;
 
 namespace {
 
+// The component's behaviour, not its speed: the solve's wall-clock deadline (25 ms in
+// config/nmpc.yaml) out of the way, so a slow machine or a sanitizer build (3x slower)
+// tests the same thing. The deadline's fallback is tested in the controller's own tests.
+rtgnav_testing::FixtureOptions untimed() {
+  rtgnav_testing::FixtureOptions options;
+  options.parameters.emplace_back("deadline_s", 1.0);
+  return options;
+}
+
 // Rest to rest from (0, 0) to (5, 0) in 10 s, starting at `start`.
 rtgnav_msgs::msg::SplineTrajectory straight(rtgnav::Time start, uint32_t id) {
   rtgnav::planner::BoundaryState<3> from, to;
@@ -42,7 +51,7 @@ nav_msgs::msg::Odometry at(double x, double y) {
 }
 
 TEST(NmpcTrackerComponent, HoldsStillWithoutATrajectoryThenTracksOneFromItsStart) {
-  ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent");
+  ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", untimed());
   auto& cmd = fixture.record<geometry_msgs::msg::Twist>("/cmd_vel");
   auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
   fixture.advance(500ms);
@@ -70,7 +79,7 @@ TEST(NmpcTrackerComponent, HoldsStillWithoutATrajectoryThenTracksOneFromItsStart
 }
 
 TEST(NmpcTrackerComponent, BadOdometryAndBadTrajectoriesStopTheRoverWithAWarning) {
-  ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent");
+  ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", untimed());
   auto& cmd = fixture.record<geometry_msgs::msg::Twist>("/cmd_vel");
   auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
   fixture.publish("/odom", at(0, 0), rtgnav::SensorDataQoS());
@@ -109,7 +118,9 @@ TEST(NmpcTrackerComponent, BadOdometryAndBadTrajectoriesStopTheRoverWithAWarning
 // (consumed_stamp): the first pairing sets the bias to measured minus the model at that
 // state; a sample without odometry of its own instant teaches nothing.
 TEST(NmpcTrackerComponent, PowerAwareBiasPairsThePowerWithTheOdometryOfItsInstant) {
-  ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", {.parameters = {{"mode", std::string("power_aware")}}});
+  auto options = untimed();
+  options.parameters.emplace_back("mode", std::string("power_aware"));
+  ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", options);
   auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
   auto odometry = [&](double v_m_s) {
     nav_msgs::msg::Odometry odom = at(0, 0);

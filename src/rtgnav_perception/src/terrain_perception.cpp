@@ -35,7 +35,8 @@ void to_pcl(const PointCloudView& view, const XyzLayout& layout, Cloud& cloud) {
     const uint8_t* source = view.data + size_t(row) * view.row_step;
     pcl::PointXYZ* target = cloud.points.data() + size_t(row) * view.width;
     if (layout.matches_pcl_point_xyz(view.point_step)) {
-      std::memcpy(static_cast<void*>(target), source, size_t(view.width) * 16);
+      // (memcpy of an empty row from a null pointer is undefined behaviour: UBSan.)
+      if (view.width > 0) std::memcpy(static_cast<void*>(target), source, size_t(view.width) * 16);
       continue;
     }
     for (uint32_t i = 0; i < view.width; ++i) {

@@ -21,13 +21,18 @@ class DelayedEcho : public rtgnav::Node {
     subscription_ = create_subscription<std_msgs::msg::String>(
         "in", rtgnav::QoS(10), [this](std::shared_ptr<const std_msgs::msg::String> message) {
           // A one-shot timer per message: the echo leaves exactly delay_s later.
-          auto timer = std::make_shared<std::shared_ptr<rtgnav::Timer>>();
-          *timer = create_timer(delay_, [this, message, timer] {
+          // The timer reaches itself weakly: it holds this callback, so a strong capture of
+          // it would keep both alive for ever (LeakSanitizer). pending_ holds it until it fires.
+          auto self = std::make_shared<std::weak_ptr<rtgnav::Timer>>();
+          auto timer = create_timer(delay_, [this, message, self] {
             publisher_->publish(message);
-            (*timer)->cancel();
-            pending_.erase(std::find(pending_.begin(), pending_.end(), *timer));
+            if (const auto fired = self->lock()) {
+              fired->cancel();
+              pending_.erase(std::find(pending_.begin(), pending_.end(), fired));
+            }
           });
-          pending_.push_back(*timer);
+          *self = timer;
+          pending_.push_back(timer);
         });
   }
 

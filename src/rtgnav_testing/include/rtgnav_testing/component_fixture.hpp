@@ -124,12 +124,15 @@ class ComponentFixture {
     auto publisher = publisher_for<T>(topic, qos);
     auto index = std::make_shared<size_t>(0);
     auto timer = std::make_shared<std::shared_ptr<rtgnav::Timer>>();
-    *timer = driver_->create_timer(period, [publisher, generator, index, timer] {
+    // Weak: the timer holds this callback, so a strong capture of it would be a cycle that
+    // keeps the timer, the publisher and the whole Context alive (LeakSanitizer found it).
+    std::weak_ptr<std::shared_ptr<rtgnav::Timer>> weak_timer = timer;
+    *timer = driver_->create_timer(period, [publisher, generator, index, weak_timer] {
       auto message = generator((*index)++);
       if (message) {
         publisher->publish(*message);
-      } else {
-        (*timer)->cancel();
+      } else if (const auto held = weak_timer.lock()) {
+        (*held)->cancel();
       }
     });
     keep_alive_.push_back(timer);

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The unit tests (each package's own, under src/) built with sanitizers: by default
+# RTGNAV_SANITIZE=address,undefined (AddressSanitizer with LeakSanitizer, and
+# UndefinedBehaviorSanitizer, every report fatal); RTGNAV_SANITIZE=thread for
+# ThreadSanitizer. Builds into build_sanitize_<name>/ first (launch_scripts/build.sh), then
+# runs the tests there. Exits non-zero when a test fails or a sanitizer reports.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+source "$here/env.sh"
+cd "$rtgnav_root"
+
+export RTGNAV_SANITIZE="${RTGNAV_SANITIZE:-address,undefined}"
+name=${RTGNAV_SANITIZE//,/_}
+packages=(rtgnav_core rtgnav_testing rtgnav_power rtgnav_terrain rtgnav_sim rtgnav_perception
+          rtgnav_planner rtgnav_nmpc rtgnav_tools)
+"$here/build.sh" --packages-up-to "${packages[@]}"
+
+suppressions="$rtgnav_root/config/sanitizers"
+# new_delete_type_mismatch=0: Fast DDS 2.9 itself (not instrumented, Debian's build) deletes
+# a writer's member through the wrong type in ~RTPSWriter (88 bytes allocated, 56 deleted),
+# on every DataWriter deletion; ASan cannot suppress that check per library.
+export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:new_delete_type_mismatch=0"
+export LSAN_OPTIONS="suppressions=$suppressions/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export TSAN_OPTIONS="suppressions=$suppressions/tsan.supp:halt_on_error=1:second_deadlock_stack=1"
+rm -rf "build_sanitize_$name"/*/Testing "build_sanitize_$name"/*/test_results
+set +e
+"${RTGNAV_COLCON[@]}" test --metas colcon.meta --parallel-workers 1 --build-base "build_sanitize_$name" \
+  --install-base "install_sanitize_$name" --packages-select "${packages[@]}" \
+  --event-handlers console_cohesion+ --ctest-args --output-on-failure
+test_rc=$?
+"${RTGNAV_COLCON[@]}" test-result --test-result-base "build_sanitize_$name" | tee "log/test-result-sanitize-$name.txt"
+result_rc=${PIPESTATUS[0]}
+set -e
+echo "test_sanitized.sh ($RTGNAV_SANITIZE): colcon test exit code $test_rc, test-result $result_rc"
+[ "$test_rc" -eq 0 ] && [ "$result_rc" -eq 0 ]
