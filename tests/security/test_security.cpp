@@ -91,19 +91,20 @@ TEST_F(Security, OnASecuredRoverOnlyTheControllersEnclaveMovesIt) {
   ASSERT_FALSE(std::isnan(x_start)) << rover.output().substr(0, 4000);
 
   // Without certificates: no secured topic discovered, no /odom read.
-  ChildProcess list(RTGNAV_EXE, {"topic", "list", "--spin-time", "3"});
+  ChildProcess list(RTGNAV_EXE, {"topic", "list", "--spin-time", "5"});
   EXPECT_EQ(0, list.wait_for_exit(20s)) << list.output();
   EXPECT_EQ(list.output().find("/odom"), std::string::npos) << list.output();
   EXPECT_EQ(list.output().find("/cmd_vel"), std::string::npos) << list.output();
-  ChildProcess eavesdropper(RTGNAV_EXE, {"topic", "echo", "/odom", "nav_msgs/msg/Odometry", "--once", "--timeout", "4"});
+  ChildProcess eavesdropper(RTGNAV_EXE, {"topic", "echo", "/odom", "nav_msgs/msg/Odometry", "--once", "--timeout", "8"});
   EXPECT_EQ(1, eavesdropper.wait_for_exit(20s)) << eavesdropper.output();
   EXPECT_EQ(eavesdropper.output().find("pose:"), std::string::npos) << eavesdropper.output();
 
-  // Drive commands from no identity, and from a valid one whose permissions lack /cmd_vel.
+  // Drive commands from no identity, and from a valid one whose permissions lack /cmd_vel:
+  // 5 s at 20 Hz, longer than a secured match takes (2-3 s here), had security let it match.
   const std::vector<std::string> drive = {"topic", "pub", "/cmd_vel", "geometry_msgs/msg/Twist",
-                                          "{linear: {x: 0.5}}", "--rate", "20", "--times", "40"};
+                                          "{linear: {x: 0.5}}", "--rate", "20", "--times", "100"};
   ChildProcess unauthenticated(RTGNAV_EXE, drive);
-  EXPECT_EQ(0, unauthenticated.wait_for_exit(20s)) << unauthenticated.output();  // it publishes, to no one
+  EXPECT_EQ(0, unauthenticated.wait_for_exit(30s)) << unauthenticated.output();  // it publishes, to no one
   ChildProcess unauthorised(RTGNAV_EXE, drive, secured(keystore, "/rtgnav/power_budget"));
   EXPECT_NE(0, unauthorised.wait_for_exit(20s)) << unauthorised.output();
   EXPECT_NE(unauthorised.output().find("cannot create a DDS writer for '/cmd_vel'"), std::string::npos)
@@ -111,9 +112,12 @@ TEST_F(Security, OnASecuredRoverOnlyTheControllersEnclaveMovesIt) {
   EXPECT_NE(unauthorised.output().find("enclave '/rtgnav/power_budget'"), std::string::npos) << unauthorised.output();
   EXPECT_NEAR(x_start, rover_x(keystore), 1e-6) << "the rover moved on commands it must ignore";
 
-  // The controller's enclave does move it: the check above can fail.
-  ChildProcess controller(RTGNAV_EXE, drive, secured(keystore, "/rtgnav/nmpc_tracker"));
-  EXPECT_EQ(0, controller.wait_for_exit(20s)) << controller.output();
+  // The controller's enclave does move it: the check above can fail. It waits for the
+  // simulator to match first (the authentication handshake), as a controller would.
+  std::vector<std::string> drive_matched = drive;
+  drive_matched.insert(drive_matched.end(), {"-w", "1", "--wait-timeout", "30"});
+  ChildProcess controller(RTGNAV_EXE, drive_matched, secured(keystore, "/rtgnav/nmpc_tracker"));
+  EXPECT_EQ(0, controller.wait_for_exit(60s)) << controller.output();
   EXPECT_GT(rover_x(keystore), x_start + 0.1);
   EXPECT_EQ(rover.interrupt(30s), 0) << rover.output().substr(0, 4000);
 }
