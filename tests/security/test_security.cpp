@@ -185,6 +185,8 @@ std::string capture_talk(const fs::path& dir, const Env& talker_env, const Env& 
       "wait $listener || true; sleep 0.5; kill -INT $capture; wait $capture || true";
   ChildProcess run("/usr/bin/unshare", {"--net", "/bin/bash", "-c", script});
   EXPECT_EQ(0, run.wait_for_exit(60s)) << run.output();
+  // The listener heard the talker: the capture holds a conversation, secured or not.
+  EXPECT_NE(run.output().find("I heard: [Hello World"), std::string::npos) << run.output();
   std::ifstream in(pcap, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
