@@ -86,12 +86,14 @@ TEST(MissionLaunch, SecuredComposedAndSplitRunsCompleteNormally) {
   const std::vector<std::string> secure = {"secure:=true", "keystore:=" + keystore};
   const YAML::Node composed = run_launched("mission_composed.launch.yaml", secure, evaluator);
   YAML::Node split = run_launched("mission_split.launch.yaml", secure, evaluator);
-  // One secured split launch in about twenty seen here never delivered the controller's
-  // /cmd_vel to the simulator: the rover stood at the start for the whole run (README, "DDS
-  // Security": an open defect, cause not found). That one symptom is reported and run again.
-  if (split.IsMap() && !split["reached_goal"].as<bool>() && split["duration_s"].as<double>() > 60 &&
-      split["p_tmax_w"].as<double>() <= 101.0) {
-    std::printf("SECURED SPLIT RUN: THE ROVER NEVER MOVED (known open defect, README) - running it once more\n");
+  // Some secured split launches (3 of about 25 seen here, one in a CI run) never deliver the
+  // controller's /cmd_vel to the simulator: the rover stands at the start for the whole run
+  // (README, "DDS Security": an open defect, cause not found). That one symptom is reported
+  // and the launch run again, twice at most.
+  for (int rerun = 0; rerun < 2 && split.IsMap() && !split["reached_goal"].as<bool>() &&
+                      split["duration_s"].as<double>() > 60 && split["p_tmax_w"].as<double>() <= 101.0;
+       ++rerun) {
+    std::printf("SECURED SPLIT RUN: THE ROVER NEVER MOVED (known open defect, README) - running it again\n");
     split = run_launched("mission_split.launch.yaml", secure, evaluator);
   }
   expect_energy_mission(composed);
