@@ -35,18 +35,6 @@ std::string env(const char* name) {
   return value ? value : "";
 }
 
-int domain_id_from_environment() {
-  const std::string text = env("ROS_DOMAIN_ID");
-  if (text.empty()) return 0;
-  char* end = nullptr;
-  const long id = std::strtol(text.c_str(), &end, 10);
-  // 232 is the largest domain id the RTPS port mapping allows (ROS 2 docs).
-  if (*end != '\0' || id < 0 || id > 232) {
-    throw ContextError("ROS_DOMAIN_ID='" + text + "' is not a domain id (an integer 0..232)");
-  }
-  return static_cast<int>(id);
-}
-
 size_t gid_size_from_environment() {
   const std::string text = env("RTGNAV_GID_SIZE");
   if (text.empty()) return 16;
@@ -110,6 +98,18 @@ class ParticipantListener : public fdds::DomainParticipantListener {
 };
 
 }  // namespace
+
+int domain_id_from_environment() {
+  const std::string text = env("ROS_DOMAIN_ID");
+  if (text.empty()) return 0;
+  char* end = nullptr;
+  const long id = std::strtol(text.c_str(), &end, 10);
+  // 232 is the largest domain id the RTPS port mapping allows (ROS 2 docs).
+  if (*end != '\0' || id < 0 || id > 232) {
+    throw ContextError("ROS_DOMAIN_ID='" + text + "' is not a domain id (an integer 0..232)");
+  }
+  return static_cast<int>(id);
+}
 
 // Reads /clock into the Context's TimeSource on the DDS thread: simulated time must
 // advance even while every executor thread is busy or waiting on it.

@@ -12,6 +12,7 @@
 #include <ctime>
 #include <filesystem>
 
+#include "rtgnav_core/context.hpp"
 #include "rtgnav_core/names.hpp"
 #include "rtgnav_core/openssl_handles.hpp"
 #include "rtgnav_core/security.hpp"
@@ -54,16 +55,8 @@ fs::path enclave_dir(const std::string& keystore, const std::string& enclave) {
   return enclave == "/" ? enclaves_dir(keystore) : enclaves_dir(keystore) / enclave.substr(1);
 }
 
-int domain_id() {
-  const char* text = std::getenv("ROS_DOMAIN_ID");
-  if (text == nullptr || *text == '\0') return 0;
-  char* end = nullptr;
-  const long id = std::strtol(text, &end, 10);
-  if (*end != '\0' || id < 0 || id > 232) {
-    throw KeystoreError("ROS_DOMAIN_ID='" + std::string(text) + "' is not a domain id (an integer 0..232)");
-  }
-  return static_cast<int>(id);
-}
+// The domain the documents name: ROS_DOMAIN_ID, read as every participant reads it.
+int domain_id() { return rtgnav::domain_id_from_environment(); }
 
 [[noreturn]] void openssl_failed(const std::string& what) {
   throw KeystoreError("OpenSSL could not " + what + ": " + ossl::take_errors());

@@ -78,10 +78,8 @@ class Context : public std::enable_shared_from_this<Context> {
   DiscoveryRange discovery_range() const { return discovery_range_; }
   const ContextOptions& options() const { return options_; }
   const RosArgs& global_arguments() const { return global_arguments_; }
-  // The enclave (ROS_SECURITY_ENCLAVE_OVERRIDE, --enclave, else "/") and whether the
-  // participant runs with DDS Security.
+  // The enclave: ROS_SECURITY_ENCLAVE_OVERRIDE, --enclave, else "/".
   const std::string& enclave() const { return enclave_; }
-  bool secured() const { return secured_; }
   // For an entity Fast DDS refused: "" unsecured, else which enclave's permissions to read.
   std::string permission_hint(const std::string& action) const;
 
@@ -151,6 +149,9 @@ class Context : public std::enable_shared_from_this<Context> {
   std::vector<std::pair<size_t, std::function<void()>>> shutdown_callbacks_;
   size_t next_shutdown_callback_id_ = 0;
 };
+
+// ROS_DOMAIN_ID (0..232), 0 when unset; a ContextError naming the value otherwise.
+int domain_id_from_environment();
 
 // The process's default context, created on first use with default options.
 std::shared_ptr<Context> default_context();
