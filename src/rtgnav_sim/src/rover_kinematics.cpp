@@ -63,8 +63,14 @@ void RoverKinematics::step_to(double time_s) {
   state_.x_m += -lateral * std::sin(psi0) * dt;
   state_.y_m += lateral * std::cos(psi0) * dt;
   state_.psi_rad = std::remainder(psi0 + omega_p * dt, 2 * M_PI);
-  state_.a_projected_m_s2 = (v_p - state_.v_projected_m_s) / dt;
-  state_.omegadot_projected_rad_s2 = (omega_p - state_.omega_projected_rad_s) / dt;
+  // v_p and omega_p are means over the step, i.e. values at its midpoint; the previous ones
+  // belong to the previous step's midpoint, (previous + this step) / 2 earlier. Dividing by
+  // this step alone overstates the rate when the steps differ: in real time a 20 ms step late
+  // by the scheduler, then a 1 ms one, made 12x the acceleration (375 W peaks of measured power).
+  const double midpoint_spacing_s = 0.5 * (previous_step_s_ + dt);
+  state_.a_projected_m_s2 = (v_p - state_.v_projected_m_s) / midpoint_spacing_s;
+  state_.omegadot_projected_rad_s2 = (omega_p - state_.omega_projected_rad_s) / midpoint_spacing_s;
+  previous_step_s_ = dt;
   state_.v_projected_m_s = v_p;
   state_.omega_projected_rad_s = omega_p;
   state_.surface = mapper_.pose(state_.x_m, state_.y_m, state_.psi_rad);

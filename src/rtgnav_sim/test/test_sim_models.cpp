@@ -69,6 +69,26 @@ TEST(Kinematics, CommandsRampOverTheRampTime) {
   EXPECT_NEAR(rover.state().v_body_m_s, 0.27, 1e-12);
 }
 
+// In real time the simulator's steps are uneven (a step late by the scheduler, then a short
+// one): the acceleration the power model takes must still be the ramp's, whatever the steps.
+TEST(Kinematics, AccelerationIsTheRampsRateWhateverTheStepLengths) {
+  const auto grid = grid_from([](double, double) { return 0.0; });
+  const terrain::SurfaceMapper mapper(grid);
+  sim::KinematicsLimits limits;  // a_max 0.5 m/s^2
+  limits.command_ramp_s = 0;     // the ramp at a_max from 0 to 0.5 m/s: 1 s
+  limits.omegadot_max_rad_s2 = 1.0;
+  sim::RoverKinematics rover(mapper, limits, 20.0, 20.0, 0.0);
+  rover.command(0.5, 0.2, 0.0);
+  const double steps_s[] = {0.01, 0.0198, 0.00084, 0.01, 0.03, 0.001, 0.002, 0.0251, 0.01};
+  double t = 0;
+  for (const double step_s : steps_s) {
+    rover.step_to(t += step_s);
+    ASSERT_LT(rover.state().v_body_m_s, 0.5) << "still ramping";
+    EXPECT_NEAR(rover.state().a_projected_m_s2, 0.5, 1e-9) << "after the step of " << step_s << " s";
+    EXPECT_NEAR(rover.state().omegadot_projected_rad_s2, 1.0, 1e-9) << "after the step of " << step_s << " s";
+  }
+}
+
 TEST(Kinematics, ClimbingAtBodySpeedMovesAtItsProjection) {
   const double slope = std::tan(15 * M_PI / 180);
   const auto grid = grid_from([&](double x, double) { return slope * x; });

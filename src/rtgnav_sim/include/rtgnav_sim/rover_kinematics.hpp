@@ -63,6 +63,7 @@ class RoverKinematics {
   KinematicsLimits limits_;
   RoverState state_;
   double time_s_ = 0;
+  double previous_step_s_ = 0;  // 0 at the start: the speeds there are values at time_s_, not means
   double last_command_time_s_ = -1e9;
   double commanded_v_ = 0, commanded_omega_ = 0;
   double slew_v_ = 0, slew_omega_ = 0;  // rates towards the command [m/s^2, rad/s^2]
