@@ -5,7 +5,8 @@
 // state on a new goal, when a new map puts an obstacle within the rover's half width of
 // the rest of the trajectory, when the rover strays from it by more than
 // replan_tracking_error_m, and when power_budget releases a hold; a goal whose first plan
-// failed is tried again on each new map; while a hold is
+// failed is tried again on each new map, a failed replan on the next trigger; a trajectory
+// starts at the instant of its start state (planning takes time); while a hold is
 // requested it publishes a waiting trajectory at the current pose.
 #include <algorithm>
 #include <cmath>
@@ -121,9 +122,9 @@ class PlannerComponent : public Node {
     if (state == Status::STATE_FAILED) RTGNAV_WARN(get_logger(), "no plan: %s", reason.c_str());
   }
 
-  // Replans for tracking or map changes at most every replan_min_interval_s (each takes
-  // tens to hundreds of milliseconds).
-  bool may_replan() const { return (now() - active_start_).seconds() >= replan_min_interval_s_; }
+  // Replans for tracking or map changes at most every replan_min_interval_s after the last
+  // attempt (each takes tens to hundreds of milliseconds; under load seconds).
+  bool may_replan() const { return (now() - last_attempt_).seconds() >= replan_min_interval_s_; }
 
   // Time into the active trajectory (its waits included) now.
   double planned_time_s() const { return std::clamp((now() - active_start_).seconds(), 0.0, active_->duration()); }
@@ -133,6 +134,14 @@ class PlannerComponent : public Node {
     const Eigen::Vector3d expected = active_->position(planned_time_s());
     return std::hypot(odom_->pose().pose().position().x() - expected.x(),
                       odom_->pose().pose().position().y() - expected.y());
+  }
+
+  // When the odometry was measured; now for a stamp that is unset, in the future or over a
+  // second old (a hand-published /odom), which would start a trajectory long over.
+  Time odometry_instant() const {
+    const Time stamp(odom_->header().stamp()), current = now();
+    const double age_s = (current - stamp).seconds();
+    return age_s >= 0 && age_s <= 1.0 ? stamp : current;
   }
 
   // Does the new map put an obstacle within half the rover's width of what is left to drive?
@@ -193,12 +202,17 @@ class PlannerComponent : public Node {
     }
     const bool no_trajectory_for_goal = pending_goal_ || failed_goal_;  // not a replan: nothing to follow
     pending_goal_ = false;
+    last_attempt_ = now();
     try {
       const std::shared_ptr<const terrain::TerrainGrid> map = map_;  // alive for the mapper's references
       const std::shared_ptr<const terrain::TerrainGrid> clearance = map_clearance_;
       const terrain::TerrainGrid& grid = *map;
       const terrain::SurfaceMapper mapper = mapper_on(grid);
       planner::PlanRequest request;
+      // The new trajectory starts at the instant of its start state, not when it is
+      // published: planning takes 0.2 s here and seconds under load, time the rover drives
+      // on. Stamped at publishing, the rover was that far ahead of the new reference.
+      Time start_time;
       if (active_ && tracking_error_m() <= replan_tracking_error_m_) {
         // The rover follows the active trajectory: start from its state now, so the new
         // one is continuous in velocity and acceleration for the controller.
@@ -206,8 +220,10 @@ class PlannerComponent : public Node {
         request.start_pose = active_->position(t);
         request.start_velocity = active_->velocity(t);
         request.start_acceleration = active_->acceleration(t);
+        start_time = active_start_ + Duration::from_seconds(t);
       } else {
         // From the rover's odometry (projected velocity, acceleration unknown: zero).
+        start_time = odometry_instant();
         const auto& pose = odom_->pose().pose();
         request.start_pose = {pose.position().x(), pose.position().y(), yaw_of(pose.orientation())};
         const double v = odom_->twist().twist().linear().x();
@@ -217,30 +233,31 @@ class PlannerComponent : public Node {
       request.goal_pose = {goal_.pose().position().x(), goal_.pose().position().y(), yaw_of(goal_.pose().orientation())};
       const planner::Plan plan = planner::plan_trajectory(grid, mapper, power_, request, mode_, config_,
                                                           clearance.get());
-      publish_plan(plan, mapper);
+      publish_plan(plan, mapper, start_time);
       active_ = plan.trajectory;
-      active_start_ = now();
+      active_start_ = start_time;
       planned_clearance_ = clearance;
       failed_goal_ = false;
       publish_status(Status::STATE_PLANNED, "", &plan);
       RTGNAV_INFO(get_logger(), "planned %.1f m in %.0f ms: %.1f s, peak %.1f W of %.1f W", plan.length_m,
                   plan.planning_time_ms, plan.duration_s, plan.planned_peak_w, plan.power_limit_w);
     } catch (const std::exception& error) {
-      active_.reset();
       // A goal's first plan that fails is tried again on the next map: the map fills in as
       // the rover sees more (a start on cells not perceived yet). A replan that fails leaves
-      // the controller on the trajectory it has.
+      // the controller on the trajectory it has, and the planner watching it: the next map
+      // or the rover straying tries again (forgotten, the rover drove a blocked trajectory
+      // to its end and stopped short of the goal).
       failed_goal_ = no_trajectory_for_goal;
       publish_status(Status::STATE_FAILED, error.what());
     }
   }
 
-  void publish_plan(const planner::Plan& plan, const terrain::SurfaceMapper& mapper) {
+  void publish_plan(const planner::Plan& plan, const terrain::SurfaceMapper& mapper, Time start_time) {
     const Time stamp = now();
     auto message = std::make_unique<rtgnav_msgs::msg::SplineTrajectory>();
     message->header().stamp(stamp.to_msg());
     message->header().frame_id("map");
-    message->start_time(stamp.to_msg());
+    message->start_time(start_time.to_msg());
     message->trajectory_id(++trajectory_id_);
     message->planner_mode(plan.mode == planner::PlannerMode::Energy     ? rtgnav_msgs::msg::SplineTrajectory_Constants::MODE_ENERGY
                           : plan.mode == planner::PlannerMode::Baseline ? rtgnav_msgs::msg::SplineTrajectory_Constants::MODE_BASELINE
@@ -259,7 +276,7 @@ class PlannerComponent : public Node {
     for (double t = 0; t <= plan.trajectory.duration() + 1e-9; t += 0.5) {
       const Eigen::Vector3d p = plan.trajectory.position(t);
       geometry_msgs::msg::PoseStamped pose;
-      pose.header().stamp((stamp + Duration::from_seconds(t)).to_msg());
+      pose.header().stamp((start_time + Duration::from_seconds(t)).to_msg());
       pose.header().frame_id("map");
       pose.pose().position().x(p.x());
       pose.pose().position().y(p.y());
@@ -284,7 +301,8 @@ class PlannerComponent : public Node {
   double replan_tracking_error_m_ = 1.0, replan_min_interval_s_ = 1.0;
   bool failed_goal_ = false;  // the goal's last plan failed: retry on the next map
   std::optional<planner::QuinticSpline<3>> active_;  // the trajectory being followed
-  Time active_start_;
+  Time active_start_;  // the instant the active trajectory starts at
+  Time last_attempt_;  // of the last plan, successful or not
   bool has_goal_ = false, holding_ = false;
   std::shared_ptr<const terrain::TerrainGrid> map_;
   std::shared_ptr<const terrain::TerrainGrid> map_clearance_;      // planner::clearance_map(*map_), once per map
