@@ -67,7 +67,10 @@ void RoverKinematics::step_to(double time_s) {
   // belong to the previous step's midpoint, (previous + this step) / 2 earlier. Dividing by
   // this step alone overstates the rate when the steps differ: in real time a 20 ms step late
   // by the scheduler, then a 1 ms one, made 12x the acceleration (375 W peaks of measured power).
-  const double midpoint_spacing_s = 0.5 * (previous_step_s_ + dt);
+  // Equal steps (the discrete-event executor's) divide by the step itself: the same value,
+  // and the same last bit as before, which the deterministic missions' figures depend on
+  // (mission_small's energy run is chaotic in it: README, "Known limits").
+  const double midpoint_spacing_s = std::abs(dt - previous_step_s_) < 1e-12 ? dt : 0.5 * (previous_step_s_ + dt);
   state_.a_projected_m_s2 = (v_p - state_.v_projected_m_s) / midpoint_spacing_s;
   state_.omegadot_projected_rad_s2 = (omega_p - state_.omega_projected_rad_s) / midpoint_spacing_s;
   previous_step_s_ = dt;
