@@ -5,7 +5,7 @@
 // state on a new goal, when a new map puts an obstacle within the rover's half width of
 // the rest of the trajectory, when the rover strays from it by more than
 // replan_tracking_error_m, and when power_budget releases a hold; a goal whose first plan
-// failed is tried again on each new map, a failed replan on the next trigger; a trajectory
+// failed is tried again on each new map; a trajectory
 // starts at the instant of its start state (planning takes time); while a hold is
 // requested it publishes a waiting trajectory at the current pose.
 #include <algorithm>
@@ -122,9 +122,9 @@ class PlannerComponent : public Node {
     if (state == Status::STATE_FAILED) RTGNAV_WARN(get_logger(), "no plan: %s", reason.c_str());
   }
 
-  // Replans for tracking or map changes at most every replan_min_interval_s after the last
-  // attempt (each takes tens to hundreds of milliseconds; under load seconds).
-  bool may_replan() const { return (now() - last_attempt_).seconds() >= replan_min_interval_s_; }
+  // Replans for tracking or map changes at most every replan_min_interval_s (each takes
+  // tens to hundreds of milliseconds).
+  bool may_replan() const { return (now() - active_start_).seconds() >= replan_min_interval_s_; }
 
   // Time into the active trajectory (its waits included) now.
   double planned_time_s() const { return std::clamp((now() - active_start_).seconds(), 0.0, active_->duration()); }
@@ -202,7 +202,6 @@ class PlannerComponent : public Node {
     }
     const bool no_trajectory_for_goal = pending_goal_ || failed_goal_;  // not a replan: nothing to follow
     pending_goal_ = false;
-    last_attempt_ = now();
     try {
       const std::shared_ptr<const terrain::TerrainGrid> map = map_;  // alive for the mapper's references
       const std::shared_ptr<const terrain::TerrainGrid> clearance = map_clearance_;
@@ -244,9 +243,10 @@ class PlannerComponent : public Node {
     } catch (const std::exception& error) {
       // A goal's first plan that fails is tried again on the next map: the map fills in as
       // the rover sees more (a start on cells not perceived yet). A replan that fails leaves
-      // the controller on the trajectory it has, and the planner watching it: the next map
-      // or the rover straying tries again (forgotten, the rover drove a blocked trajectory
-      // to its end and stopped short of the goal).
+      // the controller on the trajectory it has, unwatched. (Watching it and trying again
+      // was tried: mission_small's energy run then replanned onto a loop round the hill and
+      // ended stuck; README, "Known limits".)
+      active_.reset();
       failed_goal_ = no_trajectory_for_goal;
       publish_status(Status::STATE_FAILED, error.what());
     }
@@ -302,7 +302,6 @@ class PlannerComponent : public Node {
   bool failed_goal_ = false;  // the goal's last plan failed: retry on the next map
   std::optional<planner::QuinticSpline<3>> active_;  // the trajectory being followed
   Time active_start_;  // the instant the active trajectory starts at
-  Time last_attempt_;  // of the last plan, successful or not
   bool has_goal_ = false, holding_ = false;
   std::shared_ptr<const terrain::TerrainGrid> map_;
   std::shared_ptr<const terrain::TerrainGrid> map_clearance_;      // planner::clearance_map(*map_), once per map

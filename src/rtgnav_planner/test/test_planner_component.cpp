@@ -221,30 +221,4 @@ TEST(PlannerComponent, AReplanFromOdometryStartsAtTheOdometrysStamp) {
   EXPECT_NEAR(replanned.coefficients_y()[0], 6.5, 1e-6);
 }
 
-// A replan that fails leaves the rover on its trajectory and the planner watching it: the
-// next map that still blocks it is planned on again.
-TEST(PlannerComponent, AFailedReplanIsTriedAgainOnTheNextMap) {
-  PlannedOnOpenGround planned;
-  auto& [fixture, trajectory, status, open] = planned;
-  ASSERT_TRUE(trajectory.wait_for(1, 2s));
-  auto blocked = open;  // a boulder on the straight line to the goal at (16, 4)
-  for (int row = 18; row < 23; ++row) {
-    for (int col = 48; col < 53; ++col) blocked.layers()[1].data()[size_t(row) * 100 + size_t(col)] = 0.0f;
-  }
-  auto goal_blocked = blocked;  // and, on this map only, an obstacle on the goal
-  for (int row = 18; row < 23; ++row) {
-    for (int col = 78; col < 83; ++col) goal_blocked.layers()[1].data()[size_t(row) * 100 + size_t(col)] = 0.0f;
-  }
-  fixture.advance(1s);
-  fixture.publish("/terrain/map", goal_blocked, rtgnav::TransientLocalQoS(1));
-  ASSERT_TRUE(status.wait_until([](const auto& s) {
-    return s.state() == rtgnav_msgs::msg::PlannerStatus_Constants::STATE_FAILED;
-  }, 2s));
-  EXPECT_EQ(trajectory.count(), 1u);
-  fixture.advance(1s);
-  fixture.publish("/terrain/map", blocked, rtgnav::TransientLocalQoS(1));
-  ASSERT_TRUE(trajectory.wait_for(2, 2s)) << "the blocked trajectory was never replanned: " << status.last()->reason();
-  EXPECT_EQ(status.last()->state(), rtgnav_msgs::msg::PlannerStatus_Constants::STATE_PLANNED);
-}
-
 }  // namespace
