@@ -8,6 +8,7 @@ nmpc_tracker:
     prediction_horizon: 20        # N_p steps (1 s at 20 Hz)
     control_horizon: 10           # N_c <= N_p; inputs held after N_c
     deadline_s: 0.025             # a solve past this falls back to the last good solution
+    cold_deadline_s: 0.045        # a solve without one (after a stop; several times slower): past this, brake
     max_failures: 3               # fallbacks in a row before braking to a stop
     power_margin_w: 1.0           # power_aware: the power rows aim this far under the cap
     stale_trajectory_s: 1.0       # refuse a /trajectory that ended more than this before it arrived

@@ -191,9 +191,13 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
   solver_->app->Options()->SetStringValue("warm_start_init_point", warm ? "yes" : "no");
   solver_->app->Options()->SetNumericValue("mu_init", warm ? 1e-4 : 0.1);
 
+  // A cold solve takes several times a warm one and has nothing to fall back on but
+  // braking, after which the next is cold again: with the warm deadline, under load the
+  // rover braked for seconds at a time (CI). It may take most of the period instead.
+  const double deadline_s = have_solution_ ? config_.deadline_s : std::max(config_.deadline_s, config_.cold_deadline_s);
   const auto started = std::chrono::steady_clock::now();
   problem.set_deadline(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                     std::chrono::duration<double>(config_.deadline_s)));
+                                     std::chrono::duration<double>(deadline_s)));
   // The structure never changes: after the first solve Ipopt re-optimises the same TNLP,
   // keeping its adapter and the linear solver's symbolic analysis.
   const Ipopt::SmartPtr<Ipopt::TNLP> nlp(GetRawPtr(solver_->problem));
@@ -204,7 +208,7 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
   out.ipopt_status = int(status);
   if (Ipopt::IsValid(solver_->app->Statistics())) out.iterations = solver_->app->Statistics()->IterationCount();
   bool solved = (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) &&
-                out.solve_time_ms <= 1000 * config_.deadline_s && problem.solution().allFinite();
+                out.solve_time_ms <= 1000 * deadline_s && problem.solution().allFinite();
   if (solved) {
     // Never apply an input outside the bounds and rate limits it was solved for.
     const Eigen::Vector2d first = problem.solution().segment<2>(problem.input_index(0, 0));
@@ -229,7 +233,7 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
     out.source = CommandSource::Solved;
   } else {
     ++failures_;
-    const std::string why = "solve " + std::string(out.solve_time_ms > 1000 * config_.deadline_s ? "ran past its deadline"
+    const std::string why = "solve " + std::string(out.solve_time_ms > 1000 * deadline_s ? "ran past its deadline"
                                                     : out.ipopt_status == 100 ? "returned an input outside its bounds"
                                                                                : "failed") +
                             " (Ipopt status " + std::to_string(out.ipopt_status) + ", " + std::to_string(failures_) + " in a row)";

@@ -56,6 +56,7 @@ class NmpcTrackerComponent : public Node {
     config.nmpc.control_horizon = int(declare_parameter<int64_t>("control_horizon", 10));
     config.nmpc.power_margin_w = declare_parameter<double>("power_margin_w", config.nmpc.power_margin_w);
     config.deadline_s = declare_parameter<double>("deadline_s", config.deadline_s);
+    config.cold_deadline_s = declare_parameter<double>("cold_deadline_s", config.cold_deadline_s);
     config.max_failures = int(declare_parameter<int64_t>("max_failures", config.max_failures));
     const auto& limits = power_.rover.limits;
     config.nmpc.v_max_m_s = limits.v_max_m_s;

@@ -185,6 +185,31 @@ TEST(NmpcClosedLoop, PowerAwareModeHoldsTheCapUnderAResistanceMismatch) {
   EXPECT_GT(held.max_bias_w, 1.0) << "measured above the model";
 }
 
+// A solve with no last good solution to fall back on (the first, and the first after a
+// stop) has cold_deadline_s; warm ones deadline_s. With a warm deadline no solve can meet,
+// each stop is followed by a cold solve that succeeds, not by braking for good.
+TEST(NmpcController, ASolveWithoutAFallbackHasTheColdDeadline) {
+  const terrain::TerrainGrid map = ground(0.0);
+  const terrain::SurfaceMapper mapper(map);
+  nmpc::ControllerConfig config;
+  config.deadline_s = 1e-9;      // every warm solve is late
+  config.cold_deadline_s = 1.0;  // every cold one in time
+  nmpc::NmpcController controller(config);
+  const FigureEight eight(3.0, 40.0, 8.0);
+  const Eigen::Vector3d start = eight.at(0).pose;
+  using Source = nmpc::CommandSource;
+  std::vector<Source> expected = {Source::Solved};
+  for (int cycle = 0; cycle < 2; ++cycle) {
+    for (int i = 0; i < config.max_failures; ++i) expected.push_back(Source::Fallback);
+    expected.push_back(Source::SafeStop);
+    expected.push_back(Source::Solved);
+  }
+  for (size_t i = 0; i < expected.size(); ++i) {
+    const auto out = controller.step(start, eight, 0.05 * double(i), nmpc::angles_on(mapper));
+    EXPECT_EQ(int(out.source), int(expected[i])) << "step " << i << ": " << out.warning;
+  }
+}
+
 // An infeasible bound (a cap below the base load) injected mid-run: the controller follows
 // its last good solution for max_failures steps, then brakes to a stop within its rate
 // limits; bad inputs stop it at once with a warning.

@@ -30,6 +30,7 @@ TerrainAnglesAt angles_on(const terrain::SurfaceMapper& mapper);  // the mapper 
 struct ControllerConfig {
   NmpcConfig nmpc;
   double deadline_s = 0.025;       // half a 20 Hz cycle: Ipopt stops at the first iteration past it
+  double cold_deadline_s = 0.045;  // without a last good solution (nothing to fall back on): most of the cycle
   int max_failures = 3;            // fallbacks in a row before the safe stop
   double goal_tolerance_m = 0.05;  // past the reference's end and this close: stopped at the goal
   double end_grace_s = 20.0;       // past the end by more, not at the goal: a stale trajectory (stop)
