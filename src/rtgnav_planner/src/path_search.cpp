@@ -18,6 +18,10 @@ std::string position_text(const Eigen::Vector2d& p) {
   return "(" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")";
 }
 
+// Of a cell in the inflated band within inflation_m of the start: passable, at nearly the
+// cost of traversability 0+.
+constexpr double kEscapePassability = 0.05;
+
 }  // namespace
 
 SearchPath search_path(const terrain::TerrainGrid& map, const power::RoverParameters& rover,
@@ -37,14 +41,23 @@ SearchPath search_path(const terrain::TerrainGrid& map, const power::RoverParame
     const int row = std::clamp(int(std::lround((p.y() - map.origin_m().y()) / res)), 0, rows - 1);
     return size_t(row) * size_t(cols) + size_t(col);
   };
+  const size_t start = cell_of(start_m), goal = cell_of(goal_m);
+  auto near_start = [&](size_t cell) {
+    return (map.node_position(cell % size_t(cols), cell / size_t(cols)) - start_m).norm() <= config.inflation_m;
+  };
   // Passability of a cell: its traversability in (0, 1], unknown as configured, 0 blocked.
   auto passability = [&](size_t cell) {
-    if (clearance && clearance->elevation().data()[cell] < config.inflation_m) return 0.0;  // the body would not fit
     const float t = traversability.data()[cell];
-    if (std::isnan(t)) return config.allow_unknown ? config.unknown_traversability : 0.0;
-    return double(t);
+    const double own = std::isnan(t) ? (config.allow_unknown ? config.unknown_traversability : 0.0) : double(t);
+    if (clearance && clearance->elevation().data()[cell] < config.inflation_m) {
+      // The body would not fit; but a rover already standing nearer an obstacle than that
+      // (a rock seen late) drives out of the band it stands in, at the worst risk. Blocked
+      // there too, replans from its odometry found no path ("1 cells searched") and the
+      // rover was left on a trajectory it had strayed from.
+      return own > 0 && near_start(cell) ? kEscapePassability : 0.0;
+    }
+    return own;
   };
-  const size_t start = cell_of(start_m), goal = cell_of(goal_m);
   if (traversability.data()[goal] <= 0 || (std::isnan(traversability.data()[goal]) && !config.allow_unknown)) {
     throw PlanningError("the goal " + position_text(goal_m) + " is in an obstacle");
   }

@@ -211,6 +211,30 @@ TEST(PathSearch, ErrorsNameTheCause) {
   expect_error(terrain::TerrainGrid::covering({0, 0}, {5, 5}, 1.0), {1, 1}, {2, 2}, "the terrain map is empty");
 }
 
+// A rover standing nearer a rock than the inflation (a rock seen late) drives out of the
+// band; elsewhere the band stays blocked.
+TEST(PathSearch, ARoverInsideTheInflatedBandDrivesOutOfIt) {
+  const Eigen::Vector2d rock(10, 10);
+  const auto map = field(flat, [&](double x, double y) { return (Eigen::Vector2d(x, y) - rock).norm() < 0.5 ? 0.0f : 1.0f; });
+  const auto clearance = planner::clearance_map(map);
+  const Eigen::Vector2d start(10, 11.1);  // ~0.7 m from the rock's edge: inside the 1 m band
+  ASSERT_LT(clearance.height(start.x(), start.y()), 1.0);
+  const auto path = planner::search_path(map, {}, start, {25, 25}, {}, &clearance);
+  EXPECT_EQ(path.points.front(), start);
+  for (size_t i = 1; i < path.points.size(); ++i) {
+    const double from_start = (path.points[i] - start).norm(), clear = clearance.height(path.points[i].x(), path.points[i].y());
+    EXPECT_TRUE(clear >= 1.0 - 1e-6 || from_start <= 1.0 + 1e-9)
+        << "point " << i << " in the band " << from_start << " m from the start";
+  }
+  // Past the start's disc the band blocks: a goal the rover would reach only through it.
+  try {
+    planner::search_path(map, {}, {25, 25}, {10, 11.1}, {}, &clearance);
+    FAIL() << "a goal inside the band";
+  } catch (const planner::PlanningError& error) {
+    EXPECT_NE(std::string(error.what()).find("the rover does not fit there"), std::string::npos) << error.what();
+  }
+}
+
 TEST(ClearanceMap, EuclideanDistanceToTheNearestObstacle) {
   terrain::TerrainGrid map = terrain::TerrainGrid::covering({0, 0}, {10, 10}, 0.1);
   terrain::Layer& t = map.add_layer("traversability", 1.0f);
