@@ -10,3 +10,4 @@ planner:
     power_headroom_w: 1.0         # plan this far under the cap: the perceived map's slopes are not the ground's
     replan_tracking_error_m: 1.0  # replan from the current state past this distance from the trajectory
     replan_min_interval_s: 1.0    # at most one map- or tracking-triggered replan per interval (each takes 0.1-0.8 s)
+    replan_max_lookahead_s: 3.0   # a replan starts 1.5 x the last plan's latency ahead on the trajectory, at most this

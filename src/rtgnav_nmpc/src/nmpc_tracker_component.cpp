@@ -1,8 +1,8 @@
 // nmpc_tracker: tracks /trajectory with rtgnav_nmpc's controller from /odom, publishing
 // /cmd_vel (body speed and yaw rate) at control_rate_hz and ~/status (TrackingStatus) every
 // step. Without a trajectory it holds still (zero twist); a new trajectory is tracked from
-// its start time, the inputs continuing from the last command (rate limits: no jump); a
-// trajectory that is empty, malformed or already over is refused with a warning and the
+// its start time (one that starts later replaces the current one then), the inputs
+// continuing from the last command (rate limits: no jump); a trajectory that is empty, malformed or already over is refused with a warning and the
 // rover stopped. The terrain angles for the body mapping come from the odometry's attitude
 // (the rover sits on the terrain); the power-aware mode takes the cap and the measured power
 // from /power/status.
@@ -97,17 +97,29 @@ class NmpcTrackerComponent : public Node {
       if (ended_s > stale_after_s_) {
         throw std::invalid_argument("it ended " + std::to_string(ended_s) + " s ago");
       }
-      reference_.emplace(std::move(spline));
-      start_ = start;
-      trajectory_id_ = message.trajectory_id();
-      controller_->reset();  // a new problem: no warm start from the old one (inputs continue)
-      RTGNAV_INFO(get_logger(), "tracking trajectory %u (%.1f s)", trajectory_id_, reference_->duration_s());
+      pending_.reset();
+      if (reference_ && start > now()) {
+        // A replan that starts ahead of the rover on the trajectory it follows: that one
+        // until then (at rest at the new start meanwhile would be a stop).
+        pending_.emplace(Pending{nmpc::SplineReference(std::move(spline)), start, message.trajectory_id()});
+        return;
+      }
+      track(nmpc::SplineReference(std::move(spline)), start, message.trajectory_id());
     } catch (const std::exception& error) {
       reference_.reset();
+      pending_.reset();
       trajectory_id_ = message.trajectory_id();
       refusal_ = "refused trajectory " + std::to_string(message.trajectory_id()) + ": " + error.what() + "; stopping";
       RTGNAV_WARN(get_logger(), "%s", refusal_.c_str());
     }
+  }
+
+  void track(nmpc::SplineReference reference, Time start, uint32_t id) {
+    reference_.emplace(std::move(reference));
+    start_ = start;
+    trajectory_id_ = id;
+    controller_->reset();  // a new problem: no warm start from the old one (inputs continue)
+    RTGNAV_INFO(get_logger(), "tracking trajectory %u (%.1f s)", trajectory_id_, reference_->duration_s());
   }
 
   // The odometry, and the projected motion state it implies for the power bias.
@@ -152,6 +164,11 @@ class NmpcTrackerComponent : public Node {
   }
 
   void control() {
+    if (pending_ && now() >= pending_->start) {
+      Pending next = std::move(*pending_);
+      pending_.reset();
+      track(std::move(next.reference), next.start, next.id);
+    }
     nmpc::ControlOutput out;
     uint8_t source;
     if (!reference_) {
@@ -200,6 +217,12 @@ class NmpcTrackerComponent : public Node {
   uint8_t mode_ = Tracking::MODE_PAPER;
   double stale_after_s_ = 1.0;
   std::optional<nmpc::SplineReference> reference_;
+  struct Pending {
+    nmpc::SplineReference reference;
+    Time start;
+    uint32_t id;
+  };
+  std::optional<Pending> pending_;  // the next trajectory, until its start
   Time start_;
   uint32_t trajectory_id_ = 0;
   std::string refusal_, last_warning_;

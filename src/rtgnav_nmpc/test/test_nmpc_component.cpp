@@ -78,6 +78,26 @@ TEST(NmpcTrackerComponent, HoldsStillWithoutATrajectoryThenTracksOneFromItsStart
   EXPECT_GT(status.last()->iterations(), 0);
 }
 
+// A replan that starts later on (the planner's lookahead): the current trajectory is
+// tracked until then, not the new one's start at rest.
+TEST(NmpcTrackerComponent, ATrajectoryThatStartsLaterTakesOverAtItsStart) {
+  ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", untimed());
+  auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
+  fixture.publish("/odom", at(0, 0), rtgnav::SensorDataQoS());
+  fixture.publish("/trajectory", straight(fixture.now(), 1), rtgnav::TransientLocalQoS(1));
+  fixture.advance(1s);
+  ASSERT_TRUE(status.wait_until([](const auto& s) { return s.trajectory_id() == 1; }, 1s));
+  const rtgnav::Time later = fixture.now() + rtgnav::Duration::from_seconds(1.0);
+  fixture.publish("/trajectory", straight(later, 2), rtgnav::TransientLocalQoS(1));
+  fixture.advance(900ms);
+  ASSERT_TRUE(status.wait_until([&](const auto& s) { return rtgnav::Time(s.header().stamp()) >= later - rtgnav::Duration::from_seconds(0.15); }, 1s));
+  EXPECT_EQ(status.last()->trajectory_id(), 1u) << "before its start: the current one";
+  EXPECT_EQ(status.last()->source(), Tracking::SOURCE_SOLVED) << status.last()->warning();
+  EXPECT_GT(status.last()->commanded_speed_m_s(), 0.01) << "driving on, not stopped at the new start";
+  fixture.advance(200ms);
+  ASSERT_TRUE(status.wait_until([](const auto& s) { return s.trajectory_id() == 2; }, 1s)) << "from its start: the new one";
+}
+
 TEST(NmpcTrackerComponent, BadOdometryAndBadTrajectoriesStopTheRoverWithAWarning) {
   ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", untimed());
   auto& cmd = fixture.record<geometry_msgs::msg::Twist>("/cmd_vel");

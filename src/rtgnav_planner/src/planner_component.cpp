@@ -47,6 +47,7 @@ class PlannerComponent : public Node {
     power_sample_period_s_ = declare_parameter<double>("power_sample_period_s", 0.1);
     replan_tracking_error_m_ = declare_parameter<double>("replan_tracking_error_m", 1.0);
     replan_min_interval_s_ = declare_parameter<double>("replan_min_interval_s", 1.0);
+    max_lookahead_s_ = declare_parameter<double>("replan_max_lookahead_s", 3.0);
     // Plans keep this far under the cap: the perceived map's slopes are not the ground's.
     config_.optimizer.cap_headroom_w = declare_parameter<double>("power_headroom_w", 1.0);
     if (!(config_.optimizer.cap_headroom_w >= 0)) {
@@ -130,7 +131,7 @@ class PlannerComponent : public Node {
   double planned_time_s() const { return std::clamp((now() - active_start_).seconds(), 0.0, active_->duration()); }
 
   double tracking_error_m() const {
-    if (!active_ || !odom_) return 0.0;
+    if (!active_ || !odom_ || now() < active_start_) return 0.0;  // not started: the rover is on the one before
     const Eigen::Vector3d expected = active_->position(planned_time_s());
     return std::hypot(odom_->pose().pose().position().x() - expected.x(),
                       odom_->pose().pose().position().y() - expected.y());
@@ -213,9 +214,13 @@ class PlannerComponent : public Node {
       // on. Stamped at publishing, the rover was that far ahead of the new reference.
       Time start_time;
       if (active_ && tracking_error_m() <= replan_tracking_error_m_) {
-        // The rover follows the active trajectory: start from its state now, so the new
-        // one is continuous in velocity and acceleration for the controller.
-        const double t = planned_time_s();
+        // The rover follows the active trajectory: start from its state a little ahead, so
+        // the new one is continuous in velocity and acceleration for the controller and
+        // starts after it arrives: 1.5 x the last plan's latency (0 in a discrete-event
+        // mission, where planning takes no simulated time; seconds on a loaded machine,
+        // where the rover otherwise drove past the branch point before the plan came).
+        const double lookahead_s = std::min(1.5 * planning_latency_s_, max_lookahead_s_);
+        const double t = std::min(planned_time_s() + lookahead_s, active_->duration());
         request.start_pose = active_->position(t);
         request.start_velocity = active_->velocity(t);
         request.start_acceleration = active_->acceleration(t);
@@ -230,8 +235,10 @@ class PlannerComponent : public Node {
                                   odom_->twist().twist().angular().z()};
       }
       request.goal_pose = {goal_.pose().position().x(), goal_.pose().position().y(), yaw_of(goal_.pose().orientation())};
+      const Time asked = now();
       const planner::Plan plan = planner::plan_trajectory(grid, mapper, power_, request, mode_, config_,
                                                           clearance.get());
+      planning_latency_s_ = (now() - asked).seconds();
       publish_plan(plan, mapper, start_time);
       active_ = plan.trajectory;
       active_start_ = start_time;
@@ -299,6 +306,8 @@ class PlannerComponent : public Node {
   planner::PlannerConfig config_;
   double power_sample_period_s_ = 0.1;
   double replan_tracking_error_m_ = 1.0, replan_min_interval_s_ = 1.0;
+  double planning_latency_s_ = 0;  // of the last plan, in node time
+  double max_lookahead_s_ = 3.0;
   bool failed_goal_ = false;  // the goal's last plan failed: retry on the next map
   std::optional<planner::QuinticSpline<3>> active_;  // the trajectory being followed
   Time active_start_;  // the instant the active trajectory starts at
