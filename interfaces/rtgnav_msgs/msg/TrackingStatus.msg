@@ -8,6 +8,7 @@ uint8 SOURCE_SOLVED = 1         # this step's solve
 uint8 SOURCE_FALLBACK = 2       # the last good solution's input (the solve failed or was late)
 uint8 SOURCE_SAFE_STOP = 3      # stopping: repeated failures, bad odometry or a bad trajectory
 uint8 SOURCE_ARRIVED = 4        # at the trajectory's goal
+uint8 SOURCE_TURNING_TO_GOAL = 5  # past the trajectory's end with its goal behind: turning in place to face it
 
 std_msgs/Header header
 uint32 trajectory_id            # the trajectory tracked (0: none)

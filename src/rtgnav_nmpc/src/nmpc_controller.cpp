@@ -3,8 +3,10 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "rtgnav_nmpc/unicycle_model.hpp"
 #include "rtgnav_power/motion_power.hpp"
@@ -97,6 +99,26 @@ ControlOutput NmpcController::stop(const std::string& why, bool immediate) {
   return out;
 }
 
+ControlOutput NmpcController::turn_to_goal(double heading_error_rad, double distance_m, const TerrainAngles& here) {
+  const NmpcConfig& c = config_.nmpc;
+  const double dv = c.a_max_m_s2 * c.dt_s, dw = c.omegadot_max_rad_s2 * c.dt_s;
+  const double omega = std::clamp(heading_error_rad, -config_.turn_rate_rad_s, config_.turn_rate_rad_s);
+  last_input_.x() -= std::copysign(std::min(std::abs(last_input_.x()), dv), last_input_.x());  // stop first
+  last_input_.y() += std::clamp(omega - last_input_.y(), -dw, dw);
+  have_solution_ = false;
+  last_body_scale_ = {1.0 / std::cos(here.pitch_rad), 1.0 / std::cos(here.attitude_rad)};
+  ControlOutput out;
+  out.source = CommandSource::TurningToGoal;
+  out.v_m_s = last_input_.x();
+  out.omega_rad_s = last_input_.y();
+  out.v_body_m_s = out.v_m_s * last_body_scale_.x();
+  out.omega_body_rad_s = out.omega_rad_s * last_body_scale_.y();
+  char why[160];
+  std::snprintf(why, sizeof why, "past the trajectory's end, its goal %.2f m behind: turning to face it", distance_m);
+  out.warning = why;
+  return out;
+}
+
 ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingReference& reference, double t_s,
                                    const TerrainAnglesAt& angles) {
   if (!pose.allFinite()) return stop("odometry is not finite: stopping");
@@ -111,14 +133,28 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
   const Eigen::Vector2d offset = pose.head<2>() - now.pose.head<2>();
   out.cross_track_error_m = -std::sin(now.pose.z()) * offset.x() + std::cos(now.pose.z()) * offset.y();
   if (t_s >= reference.duration_s() && offset.norm() <= config_.goal_tolerance_m) {
-      last_input_.setZero();
+    last_input_.setZero();
     have_solution_ = false;
+    turning_to_goal_ = false;
     out.source = CommandSource::Arrived;
     return out;
   }
+  if (t_s >= reference.duration_s()) {
+    // Past the end with the goal behind (an overshoot on a final climb): the 1 s horizon of a
+    // forward-only rover sees no way to it and the solve stands still, for good (seen: 0.65 m
+    // short on mission_small's hill top). Turn in place to face it, then track again.
+    const double heading_error_rad = std::remainder(std::atan2(-offset.y(), -offset.x()) - pose.z(), 2 * M_PI);
+    if (std::abs(heading_error_rad) > M_PI / 2 && offset.norm() > config_.turn_min_distance_m) turning_to_goal_ = true;
+    if (std::abs(heading_error_rad) < config_.turn_done_rad) turning_to_goal_ = false;
+    if (turning_to_goal_) return turn_to_goal(heading_error_rad, offset.norm(), angles ? angles(pose) : TerrainAngles{});
+  }
   if (t_s > reference.duration_s() + config_.end_grace_s) {
-    return stop("the trajectory ended " + std::to_string(t_s - reference.duration_s()) + " s ago, " +
-                std::to_string(offset.norm()) + " m from its goal: stopping");
+    // The same text every step once the rover stands (the component logs each new one once:
+    // with the seconds in it, it logged 20 lines a second until the next trajectory).
+    char why[160];
+    std::snprintf(why, sizeof why, "the trajectory ended over %.1f s ago, %.2f m from its goal: stopping",
+                  config_.end_grace_s, offset.norm());
+    return stop(why);
   }
 
   NmpcInputs inputs;

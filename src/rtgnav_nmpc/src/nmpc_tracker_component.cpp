@@ -185,6 +185,7 @@ class NmpcTrackerComponent : public Node {
       source = out.source == nmpc::CommandSource::Solved     ? Tracking::SOURCE_SOLVED
                : out.source == nmpc::CommandSource::Fallback ? Tracking::SOURCE_FALLBACK
                : out.source == nmpc::CommandSource::Arrived  ? Tracking::SOURCE_ARRIVED
+               : out.source == nmpc::CommandSource::TurningToGoal ? Tracking::SOURCE_TURNING_TO_GOAL
                                                              : Tracking::SOURCE_SAFE_STOP;
     }
     geometry_msgs::msg::Twist twist;

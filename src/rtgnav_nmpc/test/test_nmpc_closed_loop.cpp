@@ -266,3 +266,50 @@ TEST(NmpcController, FallsBackThenStopsAndRefusesBadInput) {
 }
 
 }  // namespace
+
+namespace {
+
+// Past the reference's end with its goal behind the rover (an overshoot on a final climb):
+// a forward-only rover must turn to it, not stand (the NMPC's horizon sees no way forward).
+TEST(NmpcController, PastTheEndWithTheGoalBehindTurnsToItAndDrivesWithinTheMissionsTolerance) {
+  const terrain::TerrainGrid map = ground(0.0);
+  const terrain::SurfaceMapper mapper(map);
+  planner::BoundaryState<3> from, to;
+  to.position = {1.0, 0.0, 0.0};
+  const nmpc::SplineReference reference(planner::QuinticSpline<3>::minimum_jerk(from, to, {}, {4.0}));
+  nmpc::NmpcController controller(generous_deadline());
+  sim::RoverKinematics rover(mapper, {}, 1.6, 0.1, 0.0);  // 0.6 m past the goal, facing away
+  const double dt = controller.config().nmpc.dt_s;
+  double t = reference.duration_s() + 1.0;
+  nmpc::CommandSource source = nmpc::CommandSource::SafeStop;
+  int turning = 0;
+  double peak_w = 0, previous_omega = 0;
+  for (int i = 0; i < 600; ++i, t += dt) {
+    const auto& s = rover.state();
+    const nmpc::ControlOutput out = controller.step({s.x_m, s.y_m, s.psi_rad}, reference, t, nmpc::angles_on(mapper));
+    source = out.source;
+    if (source == nmpc::CommandSource::TurningToGoal) {
+      ++turning;
+      // Towards turn_rate_rad_s from the last command, within the rate limit (no jump).
+      EXPECT_LE(std::abs(out.omega_rad_s - previous_omega), controller.config().nmpc.omegadot_max_rad_s2 * dt + 1e-12);
+      EXPECT_LE(std::abs(out.omega_rad_s), std::max(std::abs(previous_omega), controller.config().turn_rate_rad_s) + 1e-12);
+      EXPECT_NE(out.warning.find("turning to face it"), std::string::npos) << out.warning;
+    }
+    previous_omega = out.omega_rad_s;
+    rover.command(out.v_body_m_s, out.omega_body_rad_s, rover.time_s());
+    rover.step_to(rover.time_s() + dt);
+    if (source == nmpc::CommandSource::TurningToGoal) {
+      peak_w = std::max(peak_w, power::motion_power(power::RoverParameters{}, rover.motion_state()).consumed.value_w);
+    }
+  }
+  // Within the missions' goal tolerance (0.3 m) and stopped; without the turn it stood 0.6 m off.
+  const double distance_m = std::hypot(rover.state().x_m - 1.0, rover.state().y_m);
+  EXPECT_LT(distance_m, 0.25)
+      << "at (" << rover.state().x_m << ", " << rover.state().y_m << "), heading " << rover.state().psi_rad;
+  EXPECT_LT(std::abs(rover.state().v_body_m_s), 1e-3);
+  EXPECT_NE(int(source), int(nmpc::CommandSource::TurningToGoal)) << "not turning for ever";
+  EXPECT_GT(turning, 20) << "a half turn at 0.3 rad/s takes seconds";
+  EXPECT_LE(peak_w, 200.0) << "turning in place within the paper's cap";
+}
+
+}  // namespace

@@ -34,6 +34,9 @@ struct ControllerConfig {
   int max_failures = 3;            // fallbacks in a row before the safe stop
   double goal_tolerance_m = 0.05;  // past the reference's end and this close: stopped at the goal
   double end_grace_s = 20.0;       // past the end by more, not at the goal: a stale trajectory (stop)
+  double turn_rate_rad_s = 0.3;    // past the end with the goal behind (> 90 deg) ...
+  double turn_min_distance_m = 0.25;  // ... by more than this (nearer, turning chased a goal that flipped sides):
+  double turn_done_rad = 0.2;      // turn in place at most turn_rate_rad_s until it is this close to ahead
   double tolerance = 1e-5;         // Ipopt tol (1e-6 doubles the iterations, same tracking)
   int max_iterations = 100;
   double power_bias_filter = 0.3;  // weight of a new measured-minus-model sample in the bias
@@ -44,6 +47,7 @@ enum class CommandSource {
   Fallback,        // the last good solution's input for now (solve failed or late)
   SafeStop,        // braking to a stop: too many failures, bad input or no trajectory
   Arrived,         // at the goal: zero
+  TurningToGoal,   // past the end with the goal behind: turning in place to face it
 };
 
 struct ControlOutput {
@@ -91,7 +95,10 @@ class NmpcController {
   std::unique_ptr<Solver> solver_;
   Eigen::Vector2d last_input_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d last_body_scale_ = Eigen::Vector2d::Ones();  // 1/cos(phi), 1/cos(xi) of the last command
+  ControlOutput turn_to_goal(double heading_error_rad, double distance_m, const TerrainAngles& here);
+
   int failures_ = 0;
+  bool turning_to_goal_ = false;
   int steps_since_solution_ = 0;
   bool have_solution_ = false;
   double power_limit_w_ = 0, power_bias_w_ = 0;
