@@ -16,6 +16,8 @@ gtest_discover_tests(test_core_nodes DISCOVERY_MODE PRE_TEST
 add_dependencies(test_core_nodes rtgnav_demo_components)
 
 # Across processes over DDS (loopback only).
+add_executable(flood_publisher flood_publisher.cpp)
+target_link_libraries(flood_publisher PRIVATE rtgnav_core std_msgs::std_msgs)
 add_executable(test_core_dds test_dds.cpp test_humble_discovery_info.cpp)
 # Internal headers under test, and rtgnav_testing's header-only process helpers (that
 # package is built after this one).
@@ -23,9 +25,9 @@ target_include_directories(test_core_dds PRIVATE ../src ../../rtgnav_testing/inc
 target_link_libraries(test_core_dds PRIVATE rtgnav_core std_msgs::std_msgs GTest::gtest_main)
 target_compile_definitions(test_core_dds PRIVATE
   RTGNAV_TALKER_EXE="$<TARGET_FILE:talker>" RTGNAV_LISTENER_EXE="$<TARGET_FILE:listener>"
-  RTGNAV_CONTAINER_EXE="$<TARGET_FILE:component_container>"
+  RTGNAV_CONTAINER_EXE="$<TARGET_FILE:component_container>" RTGNAV_FLOOD_PUBLISHER_EXE="$<TARGET_FILE:flood_publisher>"
   RTGNAV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../config")
 gtest_discover_tests(test_core_dds DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "RTGNAV_COMPONENT_PATH=${CMAKE_BINARY_DIR}/rtgnav_component_prefix;ROS_LOCALHOST_ONLY=1"
              TIMEOUT 60)
-add_dependencies(test_core_dds talker listener component_container rtgnav_demo_components)
+add_dependencies(test_core_dds talker listener component_container rtgnav_demo_components flood_publisher)

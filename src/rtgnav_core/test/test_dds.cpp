@@ -3,6 +3,8 @@
 // decoding rt/chatter and ros_discovery_info, and the graph across processes.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -23,6 +25,7 @@
 #include "rtgnav_core/executor.hpp"
 #include "std_msgs/msg/StringPubSubTypes.h"
 #include "std_msgs/msg/string.hpp"
+#include "std_msgs/msg/u_int32.hpp"
 #include "rtgnav_testing/child_process.hpp"
 
 using namespace std::chrono_literals;
@@ -107,6 +110,33 @@ TEST_F(DdsTest, TwoProcessesWithTheLocalhostOnlyProfile) {
   ASSERT_TRUE(executor.spin_until([&] { return heard.size() >= 5; }, 10s)) << talker.output();
   EXPECT_EQ(subscription->dds_message_count(), heard.size());
   EXPECT_EQ(talker.interrupt(), 0);
+}
+
+// Load (issue 12): 10,000 messages written as fast as publish() returns, on a reliable
+// keep-all topic between two processes, all arrive, each once and in order.
+// KNOWN TO FAIL, so skipped unless RTGNAV_LOAD_TESTS=1 (README, "A known defect"): it
+// failed in 4 of 13 runs here, every write() succeeding but samples missing at the reader.
+TEST_F(DdsTest, TenThousandReliableKeepAllMessagesAllArriveInOrder) {
+  const char* enabled = std::getenv("RTGNAV_LOAD_TESTS");
+  if (!enabled || std::string(enabled) != "1") GTEST_SKIP() << "a known defect: RTGNAV_LOAD_TESTS=1 runs it";
+  constexpr uint32_t kCount = 10000;
+  auto context = rtgnav::Context::make();
+  auto node = std::make_shared<rtgnav::Node>("flood_reader", rtgnav::NodeOptions().with_context(context));
+  std::vector<uint32_t> heard;
+  heard.reserve(kCount);
+  auto subscription = node->create_subscription<std_msgs::msg::UInt32>(
+      "flood", rtgnav::QoS(1).reliable().keep_all(), [&](const std_msgs::msg::UInt32& m) { heard.push_back(m.data()); });
+  ChildProcess publisher(RTGNAV_FLOOD_PUBLISHER_EXE, {std::to_string(kCount)});
+  rtgnav::SingleThreadedExecutor executor;
+  executor.add_node(node);
+  executor.spin_until([&] { return heard.size() >= kCount; }, 90s);
+  EXPECT_EQ(publisher.wait_for_exit(60s), 0) << publisher.output();
+  executor.spin_until([] { return false; }, 200ms);  // anything past the count would show
+  ASSERT_EQ(heard.size(), size_t(kCount)) << publisher.output();
+  size_t out_of_order = 0;
+  for (uint32_t i = 0; i < kCount; ++i) out_of_order += heard[i] != i + 1;
+  EXPECT_EQ(out_of_order, 0u) << "first: " << heard.front() << ", last: " << heard.back();
+  std::printf("%s\n", publisher.output().c_str());  // the publishing time, in the log
 }
 
 // A reader with no rtgnav code: plain Fast DDS and the generated types.
