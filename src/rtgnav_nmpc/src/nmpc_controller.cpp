@@ -80,17 +80,16 @@ void NmpcController::add_power_measurement(double measured_w, const power::Motio
   have_bias_ = true;
 }
 
-ControlOutput NmpcController::stop(const std::string& why, bool immediate) {
-  if (immediate) {
-    last_input_.setZero();
-  } else {  // towards zero within the rate limits
-    const double dv = config_.nmpc.a_max_m_s2 * config_.nmpc.dt_s, dw = config_.nmpc.omegadot_max_rad_s2 * config_.nmpc.dt_s;
-    last_input_.x() -= std::copysign(std::min(std::abs(last_input_.x()), dv), last_input_.x());
-    last_input_.y() -= std::copysign(std::min(std::abs(last_input_.y()), dw), last_input_.y());
-  }
+void NmpcController::ramp_input_towards(double v_m_s, double omega_rad_s) {
+  const double dv = config_.nmpc.a_max_m_s2 * config_.nmpc.dt_s, dw = config_.nmpc.omegadot_max_rad_s2 * config_.nmpc.dt_s;
+  last_input_.x() += std::clamp(v_m_s - last_input_.x(), -dv, dv);
+  last_input_.y() += std::clamp(omega_rad_s - last_input_.y(), -dw, dw);
+}
+
+ControlOutput NmpcController::unsolved_command(CommandSource source, const std::string& why) {
   have_solution_ = false;
   ControlOutput out;
-  out.source = CommandSource::SafeStop;
+  out.source = source;
   out.v_m_s = last_input_.x();
   out.omega_rad_s = last_input_.y();
   out.v_body_m_s = out.v_m_s * last_body_scale_.x();
@@ -99,24 +98,22 @@ ControlOutput NmpcController::stop(const std::string& why, bool immediate) {
   return out;
 }
 
+ControlOutput NmpcController::stop(const std::string& why, bool immediate) {
+  if (immediate) {
+    last_input_.setZero();
+  } else {
+    ramp_input_towards(0.0, 0.0);
+  }
+  return unsolved_command(CommandSource::SafeStop, why);
+}
+
 ControlOutput NmpcController::turn_to_goal(double heading_error_rad, double distance_m, const TerrainAngles& here) {
-  const NmpcConfig& c = config_.nmpc;
-  const double dv = c.a_max_m_s2 * c.dt_s, dw = c.omegadot_max_rad_s2 * c.dt_s;
-  const double omega = std::clamp(heading_error_rad, -config_.turn_rate_rad_s, config_.turn_rate_rad_s);
-  last_input_.x() -= std::copysign(std::min(std::abs(last_input_.x()), dv), last_input_.x());  // stop first
-  last_input_.y() += std::clamp(omega - last_input_.y(), -dw, dw);
-  have_solution_ = false;
+  // Stop, and turn towards the goal at most turn_rate_rad_s, within the rate limits.
+  ramp_input_towards(0.0, std::clamp(heading_error_rad, -config_.turn_rate_rad_s, config_.turn_rate_rad_s));
   last_body_scale_ = {1.0 / std::cos(here.pitch_rad), 1.0 / std::cos(here.attitude_rad)};
-  ControlOutput out;
-  out.source = CommandSource::TurningToGoal;
-  out.v_m_s = last_input_.x();
-  out.omega_rad_s = last_input_.y();
-  out.v_body_m_s = out.v_m_s * last_body_scale_.x();
-  out.omega_body_rad_s = out.omega_rad_s * last_body_scale_.y();
   char why[160];
   std::snprintf(why, sizeof why, "past the trajectory's end, its goal %.2f m behind: turning to face it", distance_m);
-  out.warning = why;
-  return out;
+  return unsolved_command(CommandSource::TurningToGoal, why);
 }
 
 ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingReference& reference, double t_s,

@@ -2,10 +2,10 @@
 // /cmd_vel (body speed and yaw rate) at control_rate_hz and ~/status (TrackingStatus) every
 // step. Without a trajectory it holds still (zero twist); a new trajectory is tracked from
 // its start time (one that starts later replaces the current one then), the inputs
-// continuing from the last command (rate limits: no jump); a trajectory that is empty, malformed or already over is refused with a warning and the
-// rover stopped. The terrain angles for the body mapping come from the odometry's attitude
-// (the rover sits on the terrain); the power-aware mode takes the cap and the measured power
-// from /power/status.
+// continuing from the last command (rate limits: no jump); a trajectory that is empty,
+// malformed or already over is refused with a warning and the rover stopped. The terrain
+// angles for the body mapping come from the odometry's attitude (the rover sits on the
+// terrain); the power-aware mode takes the cap and the measured power from /power/status.
 #include <cmath>
 #include <deque>
 #include <memory>

@@ -5,9 +5,9 @@
 // state on a new goal, when a new map puts an obstacle within the rover's half width of
 // the rest of the trajectory, when the rover strays from it by more than
 // replan_tracking_error_m, and when power_budget releases a hold; a goal whose first plan
-// failed is tried again on each new map; a trajectory
-// starts at the instant of its start state (planning takes time); while a hold is
-// requested it publishes a waiting trajectory at the current pose.
+// failed is tried again on each new map; a trajectory starts at the instant of its start
+// state (planning takes time); while a hold is requested it publishes a waiting
+// trajectory at the current pose.
 #include <algorithm>
 #include <cmath>
 #include <memory>

@@ -95,6 +95,10 @@ class NmpcController {
   std::unique_ptr<Solver> solver_;
   Eigen::Vector2d last_input_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d last_body_scale_ = Eigen::Vector2d::Ones();  // 1/cos(phi), 1/cos(xi) of the last command
+  // The last input moved towards (v, omega) within the rate limits.
+  void ramp_input_towards(double v_m_s, double omega_rad_s);
+  // The last input as a command that no solve made (stop, turn to the goal).
+  ControlOutput unsolved_command(CommandSource source, const std::string& why);
   ControlOutput turn_to_goal(double heading_error_rad, double distance_m, const TerrainAngles& here);
 
   int failures_ = 0;
