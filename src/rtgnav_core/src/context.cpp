@@ -12,6 +12,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -33,6 +34,29 @@ namespace {
 std::string env(const char* name) {
   const char* value = std::getenv(name);
   return value ? value : "";
+}
+
+// Most participants of one domain on one host that discover each other without multicast.
+constexpr uint32_t kLoopbackParticipantsMax = 32;
+
+// A secured participant's discovery and handshake traffic, received on one socket: one
+// receiving thread. Fast DDS 2.9's SecurityManager matches each newly discovered
+// participant through shared scratch proxies (match_builtin_endpoints,
+// match_builtin_key_exchange_endpoints) without a lock, so two participants met at once
+// on two threads (multicast, UDP and shared-memory unicast each have one) could cross
+// their locators: that pair never matched (fixed upstream after 2.9, eProsima/Fast-DDS
+// PR 3362). Unicast only, so the peers of this host are its initial peers; user data
+// still goes over shared memory.
+void receive_discovery_on_one_socket(fdds::DomainParticipantQos& qos,
+                                     eprosima::fastdds::rtps::UDPv4TransportDescriptor& udp) {
+  eprosima::fastrtps::rtps::Locator_t loopback;  // port 0: Fast DDS's ports for the domain
+  loopback.kind = LOCATOR_KIND_UDPv4;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(loopback, 127, 0, 0, 1);
+  qos.wire_protocol().builtin.metatrafficUnicastLocatorList.clear();
+  qos.wire_protocol().builtin.metatrafficMulticastLocatorList.clear();
+  qos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(loopback);
+  qos.wire_protocol().builtin.initialPeersList.push_back(loopback);
+  udp.maxInitialPeersRange = kLoopbackParticipantsMax;
 }
 
 size_t gid_size_from_environment() {
@@ -160,7 +184,16 @@ Context::Context(ContextOptions options)
   discovery_range_ = options_.discovery_range ? *options_.discovery_range
                                               : discovery_range_from_environment();
   graph_ = std::make_unique<GraphCache>(*this);
-  if (options_.enable_dds) create_participant();
+  if (options_.enable_dds) {
+    try {
+      create_participant();
+    } catch (...) {
+      // No destructor runs for a constructor that throws: a participant left behind went on
+      // calling its listener into the freed graph_ (a segfault at exit).
+      destroy_participant();
+      throw;
+    }
+  }
 }
 
 void Context::create_participant() {
@@ -207,6 +240,7 @@ void Context::create_participant() {
     auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
     qos.transport().use_builtin_transports = false;
     qos.transport().user_transports = {shm, udp};
+    if (!security.properties.empty()) receive_discovery_on_one_socket(qos, *udp);
   }
   participant_listener_ = std::make_unique<ParticipantListener>(*graph_);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos,
@@ -232,11 +266,21 @@ void Context::create_participant() {
 Context::~Context() {
   uninstall_shutdown_signal_handlers(this);
   shutdown("context destroyed");
+  destroy_participant();
+}
+
+void Context::destroy_participant() {
   if (participant_ != nullptr) {
+    // The listener first: Fast DDS's threads call it (a remote participant gone) until it is
+    // detached, and it writes to graph_. Destroyed under a running callback, graph_'s mutex
+    // held that thread, which held the discovery lock delete_participant waits for: a
+    // secured listener hung on Ctrl-C for good. set_listener waits for a running callback.
+    participant_->set_listener(nullptr);
     if (clock_reader_ && clock_reader_->reader) dds_subscriber_->delete_datareader(clock_reader_->reader);
     graph_.reset();  // deletes its DDS entities
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    participant_ = nullptr;
   }
 }
 

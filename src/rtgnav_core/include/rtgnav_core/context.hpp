@@ -119,6 +119,7 @@ class Context : public std::enable_shared_from_this<Context> {
  private:
   explicit Context(ContextOptions options);
   void create_participant();
+  void destroy_participant();  // the DDS entities and the participant, listener first
   void subscribe_clock();
 
   ContextOptions options_;
