@@ -1,6 +1,7 @@
-// The shipped mission launch files on mission_small, in real time: the graph composed in
-// one container and split over five processes, each watched by `rtgnav evaluate` (its own
-// process, over DDS), which sends the goal and computes the mission's metrics.
+// The shipped mission launch files on mission_saddle (mission_small's terrain, the goal on
+// the saddle between its hills: see the scenario file), in real time: the graph composed
+// in one container and split over five processes, each watched by `rtgnav evaluate` (its
+// own process, over DDS), which sends the goal and computes the mission's metrics.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -18,11 +19,11 @@ using Env = std::vector<std::pair<std::string, std::string>>;
 // Launches `launch_file` (with `arguments`) and `rtgnav evaluate` (in `evaluate_env`).
 YAML::Node run_launched(const std::string& launch_file, const std::vector<std::string>& arguments = {},
                         const Env& evaluate_env = {}) {
-  std::vector<std::string> launch_args = {"launch", RTGNAV_LAUNCH_DIR "/" + launch_file};
+  const std::string scenario = RTGNAV_SCENARIO_DIR "/mission_saddle.yaml";
+  std::vector<std::string> launch_args = {"launch", RTGNAV_LAUNCH_DIR "/" + launch_file, "scenario:=" + scenario};
   launch_args.insert(launch_args.end(), arguments.begin(), arguments.end());
   ChildProcess launch(RTGNAV_EXE, launch_args);
-  ChildProcess evaluate(RTGNAV_EXE, {"evaluate", RTGNAV_SCENARIO_DIR "/mission_small.yaml", "--json", "--graph-wait", "60"},
-                        evaluate_env);
+  ChildProcess evaluate(RTGNAV_EXE, {"evaluate", scenario, "--json", "--graph-wait", "60"}, evaluate_env);
   const int code = evaluate.wait_for_exit(240s);
   const std::string output = evaluate.output();
   EXPECT_EQ(launch.interrupt(30s), 0) << launch.output().substr(0, 4000);
@@ -33,7 +34,14 @@ YAML::Node run_launched(const std::string& launch_file, const std::vector<std::s
     return YAML::Node();
   }
   std::printf("%s: %s\n", launch_file.c_str(), output.substr(json).c_str());  // the measured figures, in the log
-  return YAML::Load(output.substr(json));
+  const YAML::Node run = YAML::Load(output.substr(json));
+  if (run.IsMap() && !run["reached_goal"].as<bool>()) {
+    // What the components said (their warnings: no plan, late solves): why the run ended so.
+    const std::string graph = launch.output();
+    std::printf("%s ended '%s'; the graph's output:\n%s\n", launch_file.c_str(), run["ending"].as<std::string>().c_str(),
+                graph.substr(graph.size() > 30000 ? graph.size() - 30000 : 0).c_str());
+  }
+  return run;
 }
 
 // What a launched real-time run of the energy planner must give, composed or split.
@@ -43,18 +51,18 @@ void expect_energy_mission(const YAML::Node& run) {
   const double cap_w = run["power_limit_w"].as<double>();
   // The energy planner's plans, on the true terrain: they are made on the perceived map,
   // 1 W under the cap; in real time that map lags the rover more than in a composed
-  // mission, and 177.7-201.7 W were seen here (README). Within 1.5 % of the cap, and
-  // near it: the cap binds on mission_small's hill.
+  // mission: 177.7-201.7 W were seen here on mission_small, 195.1-199.2 W on mission_saddle
+  // (README). Within 1.5 % of the cap, and near it: the cap binds on the climb.
   EXPECT_LE(run["p_pmax_w"].as<double>(), 1.015 * cap_w);
   EXPECT_GE(run["p_pmax_w"].as<double>(), 0.85 * cap_w);
   // The rover itself: in real time on two cores control steps come late and the rover
   // draws 205-240 W at peaks (README, "Launch files"): only a bound against breakage.
   EXPECT_LE(run["p_tmax_w"].as<double>(), 1.3 * cap_w);
-  EXPECT_LT(run["e_y_rms_m"].as<double>(), 0.15);  // 0.003-0.108 m seen in real time
+  EXPECT_LT(run["e_y_rms_m"].as<double>(), 0.15);  // 0.001-0.108 m seen in real time
 }
 
-// The same mission either way, within what real time leaves to chance (durations of
-// 30-80 s were seen for either).
+// The same mission either way, within what real time leaves to chance (20-52 s were seen
+// for either on mission_saddle: a detour round the northern hill takes 30 s more).
 void expect_similar_durations(const YAML::Node& composed, const YAML::Node& split) {
   if (!composed.IsMap() || !split.IsMap()) return;
   const double ratio = split["duration_s"].as<double>() / composed["duration_s"].as<double>();
@@ -85,17 +93,9 @@ TEST(MissionLaunch, SecuredComposedAndSplitRunsCompleteNormally) {
                          {"ROS_SECURITY_KEYSTORE", keystore}, {"ROS_SECURITY_ENCLAVE_OVERRIDE", "/rtgnav/evaluate"}};
   const std::vector<std::string> secure = {"secure:=true", "keystore:=" + keystore};
   const YAML::Node composed = run_launched("mission_composed.launch.yaml", secure, evaluator);
-  YAML::Node split = run_launched("mission_split.launch.yaml", secure, evaluator);
-  // Some secured split launches (3 of about 25 seen here, one in a CI run) never deliver the
-  // controller's /cmd_vel to the simulator: the rover stands at the start for the whole run
-  // (README, "DDS Security": an open defect, cause not found). That one symptom is reported
-  // and the launch run again, twice at most.
-  for (int rerun = 0; rerun < 2 && split.IsMap() && !split["reached_goal"].as<bool>() &&
-                      split["duration_s"].as<double>() > 60 && split["p_tmax_w"].as<double>() <= 101.0;
-       ++rerun) {
-    std::printf("SECURED SPLIT RUN: THE ROVER NEVER MOVED (known open defect, README) - running it again\n");
-    split = run_launched("mission_split.launch.yaml", secure, evaluator);
-  }
+  // No rerun: the secured split launch whose rover never moved (3 of about 25) was a Fast
+  // DDS 2.9 race, avoided since (README, "DDS Security").
+  const YAML::Node split = run_launched("mission_split.launch.yaml", secure, evaluator);
   expect_energy_mission(composed);
   expect_energy_mission(split);
   expect_similar_durations(composed, split);

@@ -59,21 +59,12 @@ class Security : public ::testing::Test {
   }
 
   // The rover's x from /odom read by an authorised observer (/rtgnav/tools), or NaN.
-  // A new secured participant now and then never matches the rover (a CI run: no /odom in
-  // 10 s; the open defect of README "DDS Security", as in the mission launches): that one
-  // symptom is reported and a second observer, a new participant, asked once.
   static double rover_x(const fs::path& keystore) {
-    std::string failed;
-    for (int attempt = 0; attempt < 2; ++attempt) {
-      ChildProcess echo(RTGNAV_EXE, {"topic", "echo", "/odom", "nav_msgs/msg/Odometry", "--once", "--timeout", "10",
-                                     "--field", "pose.pose.position.x"},
-                        secured(keystore, "/rtgnav/tools"));
-      if (echo.wait_for_exit(20s) == 0) return std::stod(echo.output());
-      failed += echo.output();
-      std::printf("SECURED OBSERVER READ NO /odom (known open defect, README) - asking a new one\n%s\n",
-                  echo.output().c_str());
-    }
-    ADD_FAILURE() << "two authorised observers read no /odom:\n" << failed;
+    ChildProcess echo(RTGNAV_EXE, {"topic", "echo", "/odom", "nav_msgs/msg/Odometry", "--once", "--timeout", "10",
+                                   "--field", "pose.pose.position.x"},
+                      secured(keystore, "/rtgnav/tools"));
+    if (echo.wait_for_exit(20s) == 0) return std::stod(echo.output());
+    ADD_FAILURE() << "an authorised observer read no /odom:\n" << echo.output();
     return std::nan("");
   }
 
