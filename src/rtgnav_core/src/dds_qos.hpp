@@ -9,6 +9,9 @@
 
 namespace rtgnav {
 
+// How long publish() on a reliable keep-all topic waits for the readers to make room.
+constexpr double kKeepAllBlockingS = 5.0;
+
 template <typename DdsQos>
 void apply_qos(const QoS& qos, DdsQos& dds_qos) {
   namespace dds = eprosima::fastdds::dds;
@@ -31,11 +34,23 @@ void apply_qos(const QoS& qos, DdsQos& dds_qos) {
   // Unbounded ROS types (strings, sequences): samples grow as needed, as rmw_fastrtps sets.
   dds_qos.endpoint().history_memory_policy =
       eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  // No data sharing, as rmw_fastrtps sets: Fast DDS's default (automatic) shares the
+  // writer's pool with readers on the host for plain types (std_msgs/UInt32, Clock, ...),
+  // and a reader slower than a burst lost samples the writer reused: 70-320 of 10,000
+  // reliable keep-all messages acknowledged but never taken (DdsTest.TenThousand...).
+  dds_qos.data_sharing().off();
 }
 
 inline eprosima::fastdds::dds::DataWriterQos to_writer_qos(const QoS& qos) {
   eprosima::fastdds::dds::DataWriterQos dds_qos = eprosima::fastdds::dds::DATAWRITER_QOS_DEFAULT;
   apply_qos(qos, dds_qos);
+  // A reliable keep-all writer whose history is full of unacknowledged samples blocks in
+  // write() until the readers acknowledge (back-pressure, what keep-all asks for), at most
+  // this long: Fast DDS's 100 ms default dropped 27 of a 10,000-message burst when the
+  // reader's process was busy for longer.
+  if (qos.history() == History::KeepAll && dds_qos.reliability().kind == eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS) {
+    dds_qos.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(kKeepAllBlockingS);
+  }
   return dds_qos;
 }
 

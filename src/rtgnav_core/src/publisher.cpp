@@ -5,8 +5,11 @@
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 
+#include <chrono>
+
 #include "dds_guid.hpp"
 #include "dds_qos.hpp"
+#include "rtgnav_core/logger.hpp"
 
 namespace fdds = eprosima::fastdds::dds;
 
@@ -118,7 +121,31 @@ void PublisherBase::write_to_dds(const void* raw) {
   published_.fetch_add(1);
   if (!dds_write_needed()) return;
   // DataWriter::write takes void*; it only reads the sample.
-  if (writer_->write(const_cast<void*>(raw))) context_->dds_samples_written.fetch_add(1);
+  if (writer_->write(const_cast<void*>(raw))) {
+    context_->dds_samples_written.fetch_add(1);
+    return;
+  }
+  // Keep-all and reliable: every sample is owed to the readers. Fast DDS 2.9 refuses one
+  // at once when its history is full of unacknowledged samples (1 of a 10,000-message burst
+  // in 3 of 25 runs, not waiting out max_blocking_time), so wait for acknowledgments and
+  // write again, for at most kKeepAllBlockingS: back-pressure, as keep-all asks.
+  if (qos_.history() == History::KeepAll && qos_.reliability() == Reliability::Reliable) {
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(kKeepAllBlockingS);
+    while (std::chrono::steady_clock::now() < give_up) {
+      writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 10'000'000));
+      if (writer_->write(const_cast<void*>(raw))) {
+        context_->dds_samples_written.fetch_add(1);
+        return;
+      }
+    }
+  }
+  // Not written: the sample is lost, said once and per 1000.
+  const uint64_t failed = failed_writes_.fetch_add(1) + 1;
+  if (failed == 1 || failed % 1000 == 0) {
+    Logger("rtgnav.dds", context_->logging())
+        .log(LogLevel::Warn, "%s on '%s': DDS write failed, %llu sample(s) lost so far (the readers do not keep up?)",
+             node_.fully_qualified().c_str(), topic_name_.c_str(), static_cast<unsigned long long>(failed));
+  }
 }
 
 }  // namespace rtgnav

@@ -3,8 +3,6 @@
 // decoding rt/chatter and ros_discovery_info, and the graph across processes.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -113,12 +111,10 @@ TEST_F(DdsTest, TwoProcessesWithTheLocalhostOnlyProfile) {
 }
 
 // Load (issue 12): 10,000 messages written as fast as publish() returns, on a reliable
-// keep-all topic between two processes, all arrive, each once and in order.
-// KNOWN TO FAIL, so skipped unless RTGNAV_LOAD_TESTS=1 (README, "A known defect"): it
-// failed in 4 of 13 runs here, every write() succeeding but samples missing at the reader.
+// keep-all topic between two processes, all arrive, each once and in order. It failed 4 of
+// 13 runs while Fast DDS shared the writer's pool with the reader (data sharing, now off)
+// and 3 of 25 while a write refused on a full history was lost (now retried: publisher.cpp).
 TEST_F(DdsTest, TenThousandReliableKeepAllMessagesAllArriveInOrder) {
-  const char* enabled = std::getenv("RTGNAV_LOAD_TESTS");
-  if (!enabled || std::string(enabled) != "1") GTEST_SKIP() << "a known defect: RTGNAV_LOAD_TESTS=1 runs it";
   constexpr uint32_t kCount = 10000;
   auto context = rtgnav::Context::make();
   auto node = std::make_shared<rtgnav::Node>("flood_reader", rtgnav::NodeOptions().with_context(context));

@@ -62,6 +62,7 @@ class PublisherBase {
   bool use_intra_process_;
   uint64_t intra_process_id_ = 0;
   std::atomic<uint64_t> published_{0};
+  std::atomic<uint64_t> failed_writes_{0};
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::unique_ptr<WriterListener> listener_;
   Gid gid_{};
