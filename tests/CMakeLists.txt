@@ -92,6 +92,15 @@ target_compile_definitions(test_mission_launch PRIVATE RTGNAV_EXE="${RTGNAV_EXE}
   RTGNAV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config/scenarios")
 gtest_discover_tests(test_mission_launch DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "ROS_LOCALHOST_ONLY=1" TIMEOUT 600)
 
+# Component faults in a launched split mission: a process killed, respawned.
+add_executable(test_faults launch/test_faults.cpp)
+target_link_libraries(test_faults PRIVATE rtgnav_testing::rtgnav_testing rtgnav_core::rtgnav_core nav_msgs::nav_msgs
+  GTest::gtest_main)
+target_compile_definitions(test_faults PRIVATE RTGNAV_EXE="${RTGNAV_EXE}"
+  RTGNAV_LAUNCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../launch_scripts"
+  RTGNAV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config/scenarios")
+gtest_discover_tests(test_faults DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "ROS_LOCALHOST_ONLY=1" TIMEOUT 400)
+
 # Two hosts in two network namespaces (root only; skipped otherwise), the link cut mid-run.
 add_executable(test_two_hosts launch/test_two_hosts.cpp)
 target_link_libraries(test_two_hosts PRIVATE rtgnav_testing::rtgnav_testing rtgnav_core::rtgnav_core GTest::gtest_main)
