@@ -7,7 +7,8 @@
 // replan_tracking_error_m, and when power_budget releases a hold; a goal whose first plan
 // failed is tried again on each new map; a trajectory starts at the instant of its start
 // state (planning takes time); while a hold is requested it publishes a waiting
-// trajectory at the current pose.
+// trajectory at the current pose. A goal with a position that is not finite or no unit
+// quaternion is refused (a failed status with the reason); the goal before it stands.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -34,6 +35,23 @@ namespace Status = rtgnav_msgs::msg::PlannerStatus_Constants;
 
 double yaw_of(const geometry_msgs::msg::Quaternion& q) {
   return terrain::body_angles(Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z())).yaw_rad;
+}
+
+// Why a goal cannot be planned to whatever the map, or "": a position that is not finite,
+// an orientation that is no unit quaternion (all zeros, NaN: its yaw would be arbitrary).
+std::string invalid_goal_reason(const geometry_msgs::msg::Pose& goal) {
+  const auto& p = goal.position();
+  if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) {
+    return "its position (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) +
+           ") is not finite";
+  }
+  const auto& q = goal.orientation();
+  const double norm = std::sqrt(q.x() * q.x() + q.y() * q.y() + q.z() * q.z() + q.w() * q.w());
+  if (!(std::abs(norm - 1.0) <= 0.01)) {  // NaN fails too
+    return "its orientation (x " + std::to_string(q.x()) + ", y " + std::to_string(q.y()) + ", z " +
+           std::to_string(q.z()) + ", w " + std::to_string(q.w()) + ") is not a unit quaternion";
+  }
+  return "";
 }
 
 class PlannerComponent : public Node {
@@ -96,6 +114,10 @@ class PlannerComponent : public Node {
         });
     goal_subscription_ = create_subscription<geometry_msgs::msg::PoseStamped>(
         "/goal_pose", TransientLocalQoS(1), [this](const geometry_msgs::msg::PoseStamped& goal) {
+          if (const std::string why = invalid_goal_reason(goal.pose()); !why.empty()) {
+            publish_status(Status::STATE_FAILED, "goal rejected: " + why);  // the goal before it stands
+            return;
+          }
           goal_ = goal;
           has_goal_ = true;
           pending_goal_ = true;

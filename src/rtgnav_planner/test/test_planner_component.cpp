@@ -141,6 +141,37 @@ TEST(PlannerComponent, AGoalInAnObstacleIsAFailureWithItsReasonAndIsRetriedOnThe
   EXPECT_EQ(status.last()->state(), rtgnav_msgs::msg::PlannerStatus_Constants::STATE_PLANNED);
 }
 
+// Issue 12's malformed data: a goal with an invalid quaternion or a NaN position is
+// refused with its reason, and the goal before it stays the one planned to.
+TEST(PlannerComponent, AGoalWithAnInvalidQuaternionOrPositionIsRejectedAndTheLastGoalStands) {
+  PlannedOnOpenGround planned;
+  ASSERT_TRUE(planned.trajectory.wait_for(1, 5s));
+  auto zero_quaternion = goal(8, 8);
+  zero_quaternion.pose().orientation().w(0.0);
+  planned.fixture.publish("/goal_pose", zero_quaternion, rtgnav::TransientLocalQoS(1));
+  ASSERT_TRUE(planned.status.wait_until([](const auto& s) {
+    return s.state() == rtgnav_msgs::msg::PlannerStatus_Constants::STATE_FAILED;
+  }, 2s));
+  EXPECT_NE(planned.status.last()->reason().find("goal rejected: its orientation"), std::string::npos)
+      << planned.status.last()->reason();
+  EXPECT_NE(planned.status.last()->reason().find("is not a unit quaternion"), std::string::npos);
+  auto nan_position = goal(std::nan(""), 8);
+  planned.fixture.publish("/goal_pose", nan_position, rtgnav::TransientLocalQoS(1));
+  ASSERT_TRUE(planned.status.wait_until([](const auto& s) {
+    return s.reason().find("is not finite") != std::string::npos;
+  }, 2s)) << planned.status.last()->reason();
+  planned.fixture.advance(300ms);
+  EXPECT_EQ(planned.trajectory.count(), 1u) << "no trajectory to a rejected goal";
+  // A valid goal after the rejected ones is planned to.
+  planned.fixture.publish("/odom", at(4, 4.5), rtgnav::SensorDataQoS());
+  planned.fixture.publish("/goal_pose", goal(12, 4), rtgnav::TransientLocalQoS(1));
+  ASSERT_TRUE(planned.trajectory.wait_for(2, 5s));
+  const auto& last = *planned.trajectory.last();
+  double t_end = 0;
+  for (double d : last.piece_durations_s()) t_end += d;
+  EXPECT_NEAR(x_derivative(last, t_end, 0), 12.0, 1e-3);
+}
+
 TEST(PlannerComponent, AMalformedMapIsAFailureAndTheLastGoodMapStays) {
   PlannedOnOpenGround planned;
   auto& [fixture, trajectory, status, open] = planned;
