@@ -21,6 +21,7 @@ foreach(pkg IN LISTS interface_packages)
   find_package(${pkg} REQUIRED)
   list(APPEND interface_targets ${pkg}::${pkg})
 endforeach()
+find_package(rtgnav_core REQUIRED)  # rtgnav_core/refusing_malformed.hpp in the type table
 
 # One table entry per generated type, from each package's own message list, so the
 # type-name test covers every type any interface package declares.
@@ -30,7 +31,8 @@ foreach(pkg IN LISTS interface_packages)
   foreach(msg IN LISTS ${pkg}_MESSAGES)
     string(APPEND type_table_includes "#include \"${pkg}/msg/${msg}PubSubTypes.h\"\n")
     string(APPEND type_table_entries
-      "    {\"${pkg}\", \"${msg}\", [] { return std::unique_ptr<TopicDataType>(new ${pkg}::msg::${msg}PubSubType()); }},\n")
+      "    {\"${pkg}\", \"${msg}\", [] { return std::unique_ptr<TopicDataType>(new ${pkg}::msg::${msg}PubSubType()); },\n"
+      "     [] { return std::unique_ptr<TopicDataType>(new rtgnav::RefusingMalformed<${pkg}::msg::${msg}PubSubType>()); }},\n")
   endforeach()
 endforeach()
 configure_file(interfaces/all_interface_types.cpp.in
@@ -42,11 +44,16 @@ add_executable(test_interfaces
   interfaces/test_rtgnav_msgs_roundtrip.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/all_interface_types.cpp")
 target_include_directories(test_interfaces PRIVATE interfaces)
-target_link_libraries(test_interfaces PRIVATE ${interface_targets} GTest::gtest_main)
+target_link_libraries(test_interfaces PRIVATE ${interface_targets} rtgnav_core::rtgnav_core GTest::gtest_main)
 gtest_discover_tests(test_interfaces DISCOVERY_MODE PRE_TEST)
 
+# Malformed bytes for every type (its own process: it caps its address space).
+add_executable(test_malformed_cdr interfaces/test_malformed_cdr.cpp "${CMAKE_CURRENT_BINARY_DIR}/all_interface_types.cpp")
+target_include_directories(test_malformed_cdr PRIVATE interfaces)
+target_link_libraries(test_malformed_cdr PRIVATE ${interface_targets} rtgnav_core::rtgnav_core GTest::gtest_main)
+gtest_discover_tests(test_malformed_cdr DISCOVERY_MODE PRE_TEST)
+
 # The generic codec reads the installed .msg files: every interface package's prefix.
-find_package(rtgnav_core REQUIRED)
 set(interface_prefixes)
 foreach(pkg IN LISTS interface_packages)
   get_filename_component(prefix "${${pkg}_DIR}/../../.." ABSOLUTE)

@@ -12,6 +12,8 @@ struct InterfaceType {
   std::string package;
   std::string name;
   std::function<std::unique_ptr<eprosima::fastdds::dds::TopicDataType>()> make_type;
+  // As rtgnav registers it (rtgnav::RefusingMalformed around the generated one).
+  std::function<std::unique_ptr<eprosima::fastdds::dds::TopicDataType>()> make_rtgnav_type;
 };
 
 const std::vector<InterfaceType>& all_interface_types();

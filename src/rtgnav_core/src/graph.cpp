@@ -13,6 +13,7 @@
 
 #include "dds_guid.hpp"
 #include "dds_qos.hpp"
+#include "rtgnav_core/refusing_malformed.hpp"
 #include "humble_discovery_info_type.hpp"
 #include "rmw_dds_common/msg/participant_entities_info.hpp"
 #include "rtgnav_core/context.hpp"
@@ -106,7 +107,8 @@ void GraphCache::start() {
   using Support = MessageTypeSupport<rmw_dds_common::msg::ParticipantEntitiesInfo>;
   const bool humble = context_.gid_size() == HumbleParticipantEntitiesInfoType::kGidSize;
   auto* topic = context_.topic_for("ros_discovery_info", Support::dds_type_name(), [humble] {
-    return humble ? new HumbleParticipantEntitiesInfoType() : new Support::PubSubType();
+    return humble ? static_cast<eprosima::fastdds::dds::TopicDataType*>(new HumbleParticipantEntitiesInfoType())
+                  : new RefusingMalformed<Support::PubSubType>();
   });
   // As rmw_dds_common: reliable, transient local, keep last 1.
   const QoS qos = TransientLocalQoS(1);

@@ -132,6 +132,9 @@ TEST(NmpcTrackerComponent, BadOdometryAndBadTrajectoriesStopTheRoverWithAWarning
   auto truncated = straight(fixture.now(), 5);
   truncated.coefficients_y().pop_back();
   expect_refused(truncated, "coefficients");
+  auto not_finite = straight(fixture.now(), 6);  // issue 12: a path with NaN
+  not_finite.coefficients_x()[1] = NAN;
+  expect_refused(not_finite, "non-finite coefficient");
 }
 
 // The power-aware bias pairs each /power/status with the odometry of its sample's instant

@@ -27,6 +27,7 @@
 #include "rtgnav_core/logger.hpp"
 #include "rtgnav_core/ros_args.hpp"
 #include "rtgnav_core/time_source.hpp"
+#include "rtgnav_core/refusing_malformed.hpp"
 #include "rtgnav_core/type_support.hpp"
 
 namespace eprosima::fastdds::dds {
@@ -88,7 +89,7 @@ class Context : public std::enable_shared_from_this<Context> {
   eprosima::fastdds::dds::Topic* topic_for(const std::string& fully_qualified_topic) {
     using Support = MessageTypeSupport<T>;
     return topic_for(fully_qualified_topic, Support::dds_type_name(),
-                     [] { return new typename Support::PubSubType(); });
+                     [] { return new RefusingMalformed<typename Support::PubSubType>(); });
   }
   eprosima::fastdds::dds::Topic* topic_for(
       const std::string& fully_qualified_topic, const std::string& dds_type_name,
