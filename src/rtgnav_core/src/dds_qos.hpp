@@ -9,9 +9,6 @@
 
 namespace rtgnav {
 
-// How long publish() on a reliable keep-all topic waits for the readers to make room.
-constexpr double kKeepAllBlockingS = 5.0;
-
 template <typename DdsQos>
 void apply_qos(const QoS& qos, DdsQos& dds_qos) {
   namespace dds = eprosima::fastdds::dds;
@@ -44,13 +41,6 @@ void apply_qos(const QoS& qos, DdsQos& dds_qos) {
 inline eprosima::fastdds::dds::DataWriterQos to_writer_qos(const QoS& qos) {
   eprosima::fastdds::dds::DataWriterQos dds_qos = eprosima::fastdds::dds::DATAWRITER_QOS_DEFAULT;
   apply_qos(qos, dds_qos);
-  // A reliable keep-all writer whose history is full of unacknowledged samples blocks in
-  // write() until the readers acknowledge (back-pressure, what keep-all asks for), at most
-  // this long: Fast DDS's 100 ms default dropped 27 of a 10,000-message burst when the
-  // reader's process was busy for longer.
-  if (qos.history() == History::KeepAll && dds_qos.reliability().kind == eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS) {
-    dds_qos.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(kKeepAllBlockingS);
-  }
   return dds_qos;
 }
 

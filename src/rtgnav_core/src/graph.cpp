@@ -13,7 +13,6 @@
 
 #include "dds_guid.hpp"
 #include "dds_qos.hpp"
-#include "rtgnav_core/refusing_malformed.hpp"
 #include "humble_discovery_info_type.hpp"
 #include "rmw_dds_common/msg/participant_entities_info.hpp"
 #include "rtgnav_core/context.hpp"

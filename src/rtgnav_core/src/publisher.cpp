@@ -14,6 +14,12 @@
 namespace fdds = eprosima::fastdds::dds;
 
 namespace rtgnav {
+namespace {
+
+// How long publish() on a reliable keep-all topic waits for the readers to make room.
+constexpr double kKeepAllBlockingS = 5.0;
+
+}  // namespace
 
 // Counts the readers of other participants that matched, so volatile samples nobody
 // outside this Context would read are never serialized.
@@ -126,9 +132,10 @@ void PublisherBase::write_to_dds(const void* raw) {
     return;
   }
   // Keep-all and reliable: every sample is owed to the readers. Fast DDS 2.9 refuses one
-  // at once when its history is full of unacknowledged samples (1 of a 10,000-message burst
-  // in 3 of 25 runs, not waiting out max_blocking_time), so wait for acknowledgments and
-  // write again, for at most kKeepAllBlockingS: back-pressure, as keep-all asks.
+  // when its history is full of unacknowledged samples, at once or after max_blocking_time
+  // (100 ms; 1-27 of a 10,000-message burst lost in 11 of 105 runs), so wait for
+  // acknowledgments and write again, for at most kKeepAllBlockingS: back-pressure, as
+  // keep-all asks.
   if (qos_.history() == History::KeepAll && qos_.reliability() == Reliability::Reliable) {
     const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(kKeepAllBlockingS);
     while (std::chrono::steady_clock::now() < give_up) {

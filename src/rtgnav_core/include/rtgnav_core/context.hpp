@@ -25,9 +25,9 @@
 
 #include "rtgnav_core/intra_process.hpp"
 #include "rtgnav_core/logger.hpp"
+#include "rtgnav_core/refusing_malformed.hpp"
 #include "rtgnav_core/ros_args.hpp"
 #include "rtgnav_core/time_source.hpp"
-#include "rtgnav_core/refusing_malformed.hpp"
 #include "rtgnav_core/type_support.hpp"
 
 namespace eprosima::fastdds::dds {
