@@ -136,7 +136,9 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
     out.source = CommandSource::Arrived;
     return out;
   }
-  if (t_s >= reference.duration_s()) {
+  if (t_s < reference.duration_s()) {
+    turning_to_goal_ = false;  // tracking: a turn begun past an earlier trajectory's end is over
+  } else {
     // Past the end with the goal behind (an overshoot on a final climb): the 1 s horizon of a
     // forward-only rover sees no way to it and the solve stands still, for good (seen: 0.65 m
     // short on mission_small's hill top). Turn in place to face it, then track again.

@@ -313,3 +313,32 @@ TEST(NmpcController, PastTheEndWithTheGoalBehindTurnsToItAndDrivesWithinTheMissi
 }
 
 }  // namespace
+
+namespace {
+
+// A turn to the goal of one trajectory must not carry over to the next: past the end of a
+// new trajectory with its goal 1 rad off the heading (under a quarter turn), the controller
+// tracks; only a goal behind (over a quarter turn) starts a turn in place.
+TEST(NmpcController, ATurnToTheGoalEndsWhenANewTrajectoryTakesOver) {
+  const terrain::TerrainGrid map = ground(0.0);
+  const terrain::SurfaceMapper mapper(map);
+  planner::BoundaryState<3> from, to;
+  to.position = {1.0, 0.0, 0.0};
+  const nmpc::SplineReference first(planner::QuinticSpline<3>::minimum_jerk(from, to, {}, {4.0}));
+  nmpc::NmpcController controller(generous_deadline());
+  const double end_s = first.duration_s() + 0.1;
+  ASSERT_EQ(controller.step({1.6, 0.1, 0.0}, first, end_s, nmpc::angles_on(mapper)).source,
+            nmpc::CommandSource::TurningToGoal)
+      << "0.6 m past the goal, facing away";
+
+  const nmpc::SplineReference second(planner::QuinticSpline<3>::minimum_jerk(from, to, {}, {4.0}));
+  EXPECT_EQ(controller.step({0.0, 0.0, 0.0}, second, 0.0, nmpc::angles_on(mapper)).source,
+            nmpc::CommandSource::Solved);
+  const double heading_error_rad = 1.0, distance_m = 0.5;
+  const Eigen::Vector3d beside_the_goal{1.0 - distance_m * std::cos(heading_error_rad),
+                                        -distance_m * std::sin(heading_error_rad), 0.0};
+  const nmpc::ControlOutput out = controller.step(beside_the_goal, second, end_s, nmpc::angles_on(mapper));
+  EXPECT_NE(int(out.source), int(nmpc::CommandSource::TurningToGoal)) << out.warning;
+}
+
+}  // namespace
