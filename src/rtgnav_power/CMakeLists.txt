@@ -25,6 +25,8 @@ add_library(rtgnav_power::rtgnav_power ALIAS rtgnav_power)
 target_include_directories(rtgnav_power PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(rtgnav_power PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+# rtgnav_core/yaml_text.hpp (header-only, yaml-cpp alone): its headers, not its library.
+target_include_directories(rtgnav_power PRIVATE "$<TARGET_PROPERTY:rtgnav_core::rtgnav_core,INTERFACE_INCLUDE_DIRECTORIES>")
 
 # The power_budget component.
 add_library(rtgnav_power_components SHARED src/power_budget_component.cpp)

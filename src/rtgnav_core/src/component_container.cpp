@@ -22,6 +22,7 @@
 
 #include "rtgnav_core/component.hpp"
 #include "rtgnav_core/executor.hpp"
+#include "rtgnav_core/yaml_text.hpp"
 
 namespace {
 
@@ -82,7 +83,7 @@ ContainerOptions parse(const std::vector<std::string>& args) {
 std::vector<std::pair<std::string, rtgnav::NodeOptions>> read_components_file(const std::string& path) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    root = rtgnav::load_yaml_file(path);
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }

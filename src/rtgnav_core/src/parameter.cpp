@@ -1,6 +1,8 @@
 // ParameterValue, its YAML typing (rcl_yaml_param_parser's rules) and rclcpp's range checks.
 #include "rtgnav_core/parameter.hpp"
 
+#include "rtgnav_core/yaml_text.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <array>
@@ -335,7 +337,7 @@ ParameterValue ParameterValue::from_yaml_sequence(const std::vector<ParameterVal
 ParameterValue ParameterValue::from_yaml(const std::string& yaml_text) {
   YAML::Node node;
   try {
-    node = YAML::Load(yaml_text);
+    node = load_yaml_document(yaml_text);
   } catch (const YAML::Exception& error) {
     throw ParameterTypeError("invalid YAML parameter value '" + yaml_text + "': " + error.msg);
   }

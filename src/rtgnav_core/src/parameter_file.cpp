@@ -1,5 +1,6 @@
 // ROS 2 parameters files (rcl_yaml_param_parser's format), read with yaml-cpp.
 #include "rtgnav_core/parameter_file.hpp"
+#include "rtgnav_core/yaml_text.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -256,7 +257,7 @@ std::vector<ParameterFileEntry> load_parameter_file(const std::string& path) {
   const std::string text = read_whole_file(path);
   std::vector<YAML::Node> documents;
   try {
-    documents = YAML::LoadAll(text);
+    documents = load_yaml_documents(text);
   } catch (const YAML::Exception& error) {
     throw ParameterFileError(path + ":" + std::to_string(error.mark.line + 1) +
                              ": YAML syntax error: " + error.msg);
@@ -271,7 +272,7 @@ std::vector<ParameterFileEntry> load_flat_yaml_file(const std::string& path) {
   const std::string text = read_whole_file(path);
   YAML::Node document;
   try {
-    document = YAML::Load(text);
+    document = load_yaml_document(text);
   } catch (const YAML::Exception& error) {
     throw ParameterFileError(path + ":" + std::to_string(error.mark.line + 1) + ": YAML syntax error: " + error.msg);
   }

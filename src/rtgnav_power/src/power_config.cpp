@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "rtgnav_core/yaml_text.hpp"  // header-only, yaml-cpp alone
+
 namespace rtgnav::power {
 namespace {
 
@@ -182,7 +184,7 @@ void PowerConfig::validate() const {
 PowerConfig parse_power_config(const std::string& yaml_text, const std::string& source_name) {
   YAML::Node root;
   try {
-    root = YAML::Load(yaml_text);
+    root = rtgnav::load_yaml_document(yaml_text);
   } catch (const YAML::ParserException& error) {
     throw ConfigError(source_name + ":" + std::to_string(error.mark.line + 1) + ": " + error.msg);
   }

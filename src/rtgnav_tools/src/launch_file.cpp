@@ -10,6 +10,7 @@
 #include "joined.hpp"
 #include "rtgnav_core/component.hpp"
 #include "rtgnav_core/install_prefixes.hpp"
+#include "rtgnav_core/yaml_text.hpp"
 
 namespace rtgnav_tools {
 namespace {
@@ -32,7 +33,7 @@ class LaunchFileReader {
     if (!fs::exists(path)) throw LaunchFileError(path + ": no such launch file");
     YAML::Node root;
     try {
-      root = YAML::LoadFile(path);
+      root = rtgnav::load_yaml_file(path);
     } catch (const YAML::Exception& e) {
       throw LaunchFileError(path + ":" + std::to_string(e.mark.line + 1) + ": not YAML: " + e.msg);
     }

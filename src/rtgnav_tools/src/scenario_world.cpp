@@ -2,15 +2,20 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <set>
 #include <stdexcept>
 
 #include "rtgnav_terrain/heightmap_io.hpp"
+#include "rtgnav_core/yaml_text.hpp"
 
 namespace rtgnav_tools {
 namespace {
 
 using rtgnav::terrain::Range;
+
+constexpr double kMaxSeed = 9007199254740992.0;  // 2^53: every whole number up to it is a double
+constexpr double kMaxFeatures = 10000;           // hills, craters or rocks: the shipped scenarios use at most 60
 
 class Reader {
  public:
@@ -23,6 +28,7 @@ class Reader {
     if (!map || map.IsNull()) return;
     if (!map.IsMap()) fail(map, prefix, "must be a map");
     for (const auto& entry : map) {
+      if (!entry.first.IsScalar()) fail(entry.first, prefix, "has a key that is not a name");
       const auto key = entry.first.as<std::string>();
       if (!keys.count(key)) fail(entry.first, prefix + "." + key, "is not a known key");
     }
@@ -34,6 +40,15 @@ class Reader {
     } catch (const YAML::Exception&) {
       fail(map[key], qualified, "must be a number");
     }
+  }
+  // A whole number in [0, max] (a count or a seed: converted to an integer type).
+  double whole_number(const YAML::Node& map, const std::string& key, const std::string& qualified, double fallback,
+                      double max) const {
+    const double value = number(map, key, qualified, fallback);
+    if (!(value >= 0 && value <= max && value == std::floor(value))) {
+      fail(map[key], qualified, "must be a whole number from 0 to " + std::to_string(uint64_t(max)));
+    }
+    return value;
   }
   Range range(const YAML::Node& map, const std::string& key, const std::string& qualified, Range fallback) const {
     if (!map || !map[key] || map[key].IsNull()) return fallback;
@@ -55,18 +70,25 @@ class Reader {
   std::string path_;
 };
 
+ScenarioWorld read_scenario_world(const std::string& path, const YAML::Node& root);
+
 }  // namespace
 
 ScenarioWorld load_scenario_world(const std::string& path) {
-  YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    return read_scenario_world(path, rtgnav::load_yaml_file(path));
   } catch (const YAML::BadFile&) {
     throw std::runtime_error(path + ": cannot read the scenario file");
-  } catch (const YAML::ParserException& error) {
+  } catch (const YAML::Exception& error) {  // a syntax error, or what the readers did not name themselves
     throw std::runtime_error(path + ":" + std::to_string(error.mark.line + 1) + ": " + error.msg);
   }
+}
+
+namespace {
+
+ScenarioWorld read_scenario_world(const std::string& path, const YAML::Node& root) {
   const Reader read(path);
+  if (!root.IsMap() && !root.IsNull()) read.fail(root, "(top)", "must be a map of sections");
   ScenarioWorld world;
   world.power = rtgnav::power::load_power_config(path);  // rover:, power:, terrain.gravity_m_s2
   const YAML::Node scenario = root["scenario"];
@@ -74,7 +96,7 @@ ScenarioWorld load_scenario_world(const std::string& path) {
   world.name = scenario && scenario["name"] ? scenario["name"].as<std::string>() : "scenario";
 
   rtgnav::terrain::LunarTerrainParameters p;
-  p.seed = uint64_t(read.number(scenario, "seed", "scenario.seed", 1));
+  p.seed = uint64_t(read.whole_number(scenario, "seed", "scenario.seed", 1, kMaxSeed));
   const YAML::Node t = root["terrain"];
   read.allow_only(t, "terrain", {"size_m", "origin_m", "resolution_m", "gravity_m_s2", "hills", "craters", "rocks",
                                  "roughness", "heightmap"});
@@ -83,18 +105,18 @@ ScenarioWorld load_scenario_world(const std::string& path) {
   p.resolution_m = read.number(t, "resolution_m", "terrain.resolution_m", p.resolution_m);
   if (t) {
     read.allow_only(t["hills"], "terrain.hills", {"count", "height_m", "radius_m"});
-    p.hills.count = int(read.number(t["hills"], "count", "terrain.hills.count", p.hills.count));
+    p.hills.count = int(read.whole_number(t["hills"], "count", "terrain.hills.count", p.hills.count, kMaxFeatures));
     p.hills.height_m = read.range(t["hills"], "height_m", "terrain.hills.height_m", p.hills.height_m);
     p.hills.radius_m = read.range(t["hills"], "radius_m", "terrain.hills.radius_m", p.hills.radius_m);
     read.allow_only(t["craters"], "terrain.craters", {"count", "diameter_m", "depth_to_diameter", "rim_height_to_diameter"});
-    p.craters.count = int(read.number(t["craters"], "count", "terrain.craters.count", p.craters.count));
+    p.craters.count = int(read.whole_number(t["craters"], "count", "terrain.craters.count", p.craters.count, kMaxFeatures));
     p.craters.diameter_m = read.range(t["craters"], "diameter_m", "terrain.craters.diameter_m", p.craters.diameter_m);
     p.craters.depth_to_diameter = read.number(t["craters"], "depth_to_diameter", "terrain.craters.depth_to_diameter",
                                               p.craters.depth_to_diameter);
     p.craters.rim_height_to_diameter = read.number(t["craters"], "rim_height_to_diameter",
                                                    "terrain.craters.rim_height_to_diameter", p.craters.rim_height_to_diameter);
     read.allow_only(t["rocks"], "terrain.rocks", {"count", "diameter_m"});
-    p.rocks.count = int(read.number(t["rocks"], "count", "terrain.rocks.count", p.rocks.count));
+    p.rocks.count = int(read.whole_number(t["rocks"], "count", "terrain.rocks.count", p.rocks.count, kMaxFeatures));
     p.rocks.diameter_m = read.range(t["rocks"], "diameter_m", "terrain.rocks.diameter_m", p.rocks.diameter_m);
     read.allow_only(t["roughness"], "terrain.roughness", {"amplitude_m", "wavelength_m"});
     p.roughness.amplitude_m = read.number(t["roughness"], "amplitude_m", "terrain.roughness.amplitude_m", p.roughness.amplitude_m);
@@ -151,5 +173,7 @@ ScenarioWorld load_scenario_world(const std::string& path) {
   }
   return world;
 }
+
+}  // namespace
 
 }  // namespace rtgnav_tools

@@ -13,6 +13,7 @@
 #include "rtgnav_core/executor.hpp"
 #include "rtgnav_core/message_yaml.hpp"
 #include "rtgnav_core/names.hpp"
+#include "rtgnav_core/yaml_text.hpp"
 
 namespace rtgnav_tools {
 namespace {
@@ -265,7 +266,7 @@ int pub(const TopicOptions& options) {
   rtgnav::MessageDefinitions definitions;
   YAML::Node values;
   try {
-    values = YAML::Load(options.values.empty() ? "{}" : options.values);
+    values = rtgnav::load_yaml_document(options.values.empty() ? "{}" : options.values);
   } catch (const YAML::Exception& e) {
     throw ToolError("the message is not YAML: " + std::string(e.what()));
   }

@@ -109,7 +109,18 @@ TEST(MissionEndToEnd, BadScenariosAreRefusedBeforeTheSimulationStarts) {
   EXPECT_EQ(mission_command(options), 1);
   options.scenario = variant("nmpc_typo.yaml", "  power_aware: true", "  power_awre: true");
   EXPECT_EQ(mission_command(options), 1);
+  // Found by fuzzing (tests/fuzz): each escaped without the file's name, or was undefined.
+  options.scenario = variant("tagged_key.yaml", "craters: {count: 0}", "craters: {count: 0, !diameter_m: [2, 4]}");
+  EXPECT_EQ(mission_command(options), 1);
+  options.scenario = variant("negative_seed.yaml", "seed: 4}", "seed: -4}");
+  EXPECT_EQ(mission_command(options), 1);
+  options.scenario = variant("stray_comma.yaml", "scenario: {name", ",scenario: {name");
+  EXPECT_EQ(mission_command(options), 1);
   const std::string errors = testing::internal::GetCapturedStderr();
+  EXPECT_NE(errors.find("tagged_key.yaml:8: key 'terrain.craters' has a key that is not a name"), std::string::npos)
+      << errors;
+  EXPECT_NE(errors.find("negative_seed.yaml:3: key 'scenario.seed' must be a whole number"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("stray_comma.yaml:3: the document cannot be read from its ','"), std::string::npos) << errors;
   EXPECT_NE(errors.find("time_limit_s"), std::string::npos) << errors;
   EXPECT_NE(errors.find("cannot read the scenario file"), std::string::npos) << errors;
   EXPECT_NE(errors.find("mission.goal"), std::string::npos) << errors;
