@@ -7,6 +7,7 @@
 #                                       (as in ROS 2: "sensor_msgs/msg/point_cloud2.hpp")
 #   lib/lib<pkg>__fastdds.so            the types, target <pkg>::<pkg>
 #   share/<pkg>/msg/*.msg, idl/<pkg>/msg/*.idl   sources for packages that depend on this one
+#   share/<pkg>/cpp/<pkg>/msg/*.cxx     the generated sources (tests/fuzz compiles them instrumented)
 #   share/<pkg>/cmake/<pkg>Config.cmake find_package(<pkg>) sets <pkg>_MESSAGES, <pkg>_MSG_DIR,
 #                                       <pkg>_IDL_INCLUDE_DIRS
 # Generation runs at build time and again only when a .msg, the generator or a
@@ -102,6 +103,9 @@ function(rtgnav_generate_interfaces)
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES ${headers} DESTINATION include/${pkg}/msg)
+  # The generated sources too, for builds that compile the types themselves (tests/fuzz:
+  # instrumented for libFuzzer).
+  install(FILES ${sources} DESTINATION share/${pkg}/cpp/${pkg}/msg)
   install(FILES ${msg_paths} DESTINATION share/${pkg}/msg)
   install(FILES ${idl_files} DESTINATION share/${pkg}/idl/${pkg}/msg)
   install(FILES "${CMAKE_CURRENT_SOURCE_DIR}/package.xml" DESTINATION share/${pkg} OPTIONAL)

@@ -1,0 +1,34 @@
+// Writes the seed corpus of one interface package's fuzz target: for each type, its
+// default message serialized as a DataWriter would, behind the byte that selects the type.
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "package_types.hpp"
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s CORPUS_DIR\n", argv[0]);
+    return 2;
+  }
+  const std::vector<FuzzedType>& types = package_types();
+  for (size_t index = 0; index < types.size(); ++index) {
+    const auto type = types[index].make();
+    void* sample = type->createData();
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(type->getSerializedSizeProvider(sample)());
+    if (!type->serialize(sample, &payload)) {
+      std::fprintf(stderr, "%s: the default message does not serialize\n", types[index].name);
+      return 1;
+    }
+    type->deleteData(sample);
+    const std::string path = std::string(argv[1]) + "/default_" + std::to_string(index);
+    std::ofstream out(path, std::ios::binary);
+    out.put(char(index));
+    out.write(reinterpret_cast<const char*>(payload.data), payload.length);
+    if (!out) {
+      std::fprintf(stderr, "%s: cannot write\n", path.c_str());
+      return 1;
+    }
+  }
+  return 0;
+}
