@@ -80,7 +80,10 @@ void SubscriptionBase::deliver_intra_process(const std::shared_ptr<const void>& 
     intra_queue_.push_back(message);
     // Keep last N, as the DDS reader's history would.
     if (qos_.history() != History::KeepAll) {
-      while (intra_queue_.size() > std::max<size_t>(qos_.depth(), 1)) intra_queue_.pop_front();
+      while (intra_queue_.size() > std::max<size_t>(qos_.depth(), 1)) {
+        intra_queue_.pop_front();
+        intra_dropped_.fetch_add(1);
+      }
     }
   }
   waker_->wake();
@@ -113,12 +116,21 @@ void SubscriptionBase::execute() {
       break;
     }
     if (!info.valid_data) continue;
-    if (use_intra_process_ && context_->is_intra_process_writer(to_gid(info.sample_identity.writer_guid()))) {
+    const Gid writer = to_gid(info.sample_identity.writer_guid());
+    if (use_intra_process_ && context_->is_intra_process_writer(writer)) {
       continue;  // already delivered intra-process
     }
+    count_dropped_before(writer, info.sample_identity.sequence_number().to64long());
     dds_count_.fetch_add(1);
     dispatch(message);
   }
+}
+
+void SubscriptionBase::count_dropped_before(const Gid& writer, int64_t sequence) {
+  const auto [last, first] = last_sequence_.try_emplace(writer, sequence);
+  if (first) return;  // what it wrote before this reader matched is not ours to count
+  if (sequence > last->second + 1) dds_dropped_.fetch_add(uint64_t(sequence - last->second - 1));
+  last->second = std::max(last->second, sequence);
 }
 
 size_t SubscriptionBase::get_publisher_count() const {

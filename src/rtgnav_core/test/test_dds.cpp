@@ -135,6 +135,36 @@ TEST_F(DdsTest, TenThousandReliableKeepAllMessagesAllArriveInOrder) {
   std::printf("%s\n", publisher.output().c_str());  // the publishing time, in the log
 }
 
+// Keep last N between two participants: a burst the reader's executor has not yet taken
+// leaves the newest N in its history, and the gap in the writer's sequence numbers is
+// counted as dropped (issue 12: a point-cloud flood must be bounded and reported).
+TEST_F(DdsTest, AKeepLastReaderKeepsTheNewestAndCountsTheDropped) {
+  auto writer_context = rtgnav::Context::make();
+  auto reader_context = rtgnav::Context::make();
+  auto writer = std::make_shared<rtgnav::Node>("burst_writer", rtgnav::NodeOptions().with_context(writer_context));
+  auto reader = std::make_shared<rtgnav::Node>("burst_reader", rtgnav::NodeOptions().with_context(reader_context));
+  auto publisher = writer->create_publisher<std_msgs::msg::UInt32>("burst", rtgnav::QoS(5));
+  std::vector<uint32_t> heard;
+  auto subscription = reader->create_subscription<std_msgs::msg::UInt32>(
+      "burst", rtgnav::QoS(5), [&](const std_msgs::msg::UInt32& m) { heard.push_back(m.data()); });
+  ASSERT_TRUE(wait_until([&] { return publisher->get_subscription_count() == 1; }));
+  rtgnav::SingleThreadedExecutor executor;
+  executor.add_node(reader);
+  std_msgs::msg::UInt32 m;
+  m.data(1);
+  publisher->publish(m);
+  ASSERT_TRUE(executor.spin_until([&] { return heard.size() == 1; }, 10s));
+  for (uint32_t i = 2; i <= 21; ++i) {
+    m.data(i);
+    publisher->publish(m);
+  }
+  std::this_thread::sleep_for(500ms);  // reliable on loopback: all 20 reach the history
+  executor.spin_some();
+  EXPECT_EQ(heard, (std::vector<uint32_t>{1, 17, 18, 19, 20, 21}));
+  EXPECT_EQ(subscription->dropped_message_count(), 15u);
+  EXPECT_EQ(subscription->dds_message_count(), 6u);
+}
+
 // A reader with no rtgnav code: plain Fast DDS and the generated types.
 TEST_F(DdsTest, BareFastDdsReaderDecodesChatterAndDiscoveryInfo) {
   ChildProcess talker(RTGNAV_TALKER_EXE, {"--ros-args", "-p", "period_s:=0.05"});

@@ -170,6 +170,27 @@ TEST(IntraProcess, SameObjectReachesEverySubscriptionWithoutSerialization) {
   EXPECT_EQ(sub_a->dds_message_count(), 0u);
 }
 
+// Keep last N intra-process: a burst the executor has not yet taken leaves the newest N,
+// and the ones it pushed out are counted (issue 12: a flood must be bounded and reported).
+TEST(IntraProcess, AKeepLastQueueKeepsTheNewestAndCountsTheDropped) {
+  auto context = intra_context();
+  auto node = std::make_shared<Node>("node", NodeOptions().with_context(context));
+  auto publisher = node->create_publisher<std_msgs::msg::Int64>("burst", rtgnav::QoS(5));
+  std::vector<int64_t> heard;
+  auto subscription = node->create_subscription<std_msgs::msg::Int64>(
+      "burst", rtgnav::QoS(5), [&](const std_msgs::msg::Int64& m) { heard.push_back(m.data()); });
+  for (int64_t i = 1; i <= 20; ++i) {
+    std_msgs::msg::Int64 m;
+    m.data(i);
+    publisher->publish(m);
+  }
+  rtgnav::SingleThreadedExecutor executor;
+  executor.add_node(node);
+  executor.spin_some();
+  EXPECT_EQ(heard, (std::vector<int64_t>{16, 17, 18, 19, 20}));
+  EXPECT_EQ(subscription->dropped_message_count(), 15u);
+}
+
 TEST(IntraProcess, TransientLocalReachesLateJoinersAndQosMustMatch) {
   auto context = intra_context();
   auto node = std::make_shared<Node>("node", NodeOptions().with_context(context));

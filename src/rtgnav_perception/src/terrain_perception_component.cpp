@@ -1,6 +1,7 @@
 // terrain_perception: /points + /odom -> OctoMap -> /terrain/map (rtgnav_msgs/TerrainMap)
 // and /terrain/traversability (nav_msgs/OccupancyGrid: 0-100 cost, -1 unknown), both
 // transient local. rtgnav::perception::TerrainPerception does the work.
+#include <chrono>
 #include <cmath>
 #include <memory>
 
@@ -72,8 +73,16 @@ class TerrainPerceptionComponent : public Node {
     grid_publisher_ = create_publisher<nav_msgs::msg::OccupancyGrid>("/terrain/traversability", TransientLocalQoS(1));
     odom_subscription_ = create_subscription<nav_msgs::msg::Odometry>(
         "/odom", SensorDataQoS(), [this](const nav_msgs::msg::Odometry& odom) { on_odom(odom); });
+    // Clouds that come faster than they are inserted queue up to this depth; beyond it the
+    // oldest are dropped (memory stays bounded under a flood), counted and reported.
+    const auto queue_depth = declare_parameter<int64_t>("points_queue_depth", 5);
+    if (queue_depth < 1) throw std::invalid_argument("points_queue_depth: must be at least 1");
     points_subscription_ = create_subscription<sensor_msgs::msg::PointCloud2>(
-        "/points", SensorDataQoS(), [this](std::shared_ptr<const sensor_msgs::msg::PointCloud2> cloud) { on_cloud(*cloud); });
+        "/points", SensorDataQoS().keep_last(size_t(queue_depth)),
+        [this](std::shared_ptr<const sensor_msgs::msg::PointCloud2> cloud) {
+          on_cloud(*cloud);
+          report_dropped_clouds();
+        });
     // On request: a path on ~/save_octree writes the OctoMap there (.bt).
     save_subscription_ = create_subscription<std_msgs::msg::String>(
         "~/save_octree", QoS(1), [this](const std_msgs::msg::String& path) {
@@ -112,7 +121,8 @@ class TerrainPerceptionComponent : public Node {
     const double stamp = Time(cloud.header().stamp()).seconds();
     const auto rover = history_.at(stamp);
     if (!rover) {
-      warn_once("no rover pose at the cloud's stamp " + std::to_string(stamp) + " s (history empty or too old)");
+      // The same text for each such cloud: with its stamp in it, a flood logged one line per cloud.
+      warn_once("no rover pose at a cloud's stamp (the pose history is empty or older): cloud skipped");
       return;
     }
     perception::PointCloudView view;
@@ -131,6 +141,21 @@ class TerrainPerceptionComponent : public Node {
     sensor.rotate(rover->orientation);
     const auto result = perception_->add_scan(view, sensor);
     if (!result.accepted) warn_once(result.warning);
+  }
+
+  // At the first drop, then at most every 10 s while clouds are still being dropped.
+  void report_dropped_clouds() {
+    ++clouds_taken_;
+    const uint64_t dropped = points_subscription_->dropped_message_count();
+    const auto now_steady = std::chrono::steady_clock::now();
+    if (dropped == reported_dropped_ || (reported_dropped_ > 0 && now_steady < next_drop_report_)) return;
+    RTGNAV_WARN(get_logger(),
+                "%llu point cloud(s) dropped so far, %llu taken: they come faster than they are inserted "
+                "(the oldest go first; queue depth %zu)",
+                static_cast<unsigned long long>(dropped), static_cast<unsigned long long>(clouds_taken_),
+                points_subscription_->get_qos().depth());
+    reported_dropped_ = dropped;
+    next_drop_report_ = now_steady + std::chrono::seconds(10);
   }
 
   void warn_once(const std::string& warning) {
@@ -172,6 +197,8 @@ class TerrainPerceptionComponent : public Node {
   double mount_height_m_ = 1.0;
   std::string save_path_, last_warning_;
   uint64_t published_version_ = 0;
+  uint64_t clouds_taken_ = 0, reported_dropped_ = 0;
+  std::chrono::steady_clock::time_point next_drop_report_;
   std::shared_ptr<Publisher<rtgnav_msgs::msg::TerrainMap>> map_publisher_;
   std::shared_ptr<Publisher<nav_msgs::msg::OccupancyGrid>> grid_publisher_;
   std::shared_ptr<Subscription<nav_msgs::msg::Odometry>> odom_subscription_;

@@ -7,7 +7,9 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <mutex>
 #include <optional>
+#include <thread>
 
 #include "nav_msgs/msg/occupancy_grid.hpp"
 #include "nav_msgs/msg/odometry.hpp"
@@ -16,6 +18,9 @@
 #include "rtgnav_sim/point_cloud_message.hpp"
 #include "rtgnav_terrain/surface_pose.hpp"
 #include "rtgnav_terrain/terrain_map_message.hpp"
+#include "rtgnav_core/component.hpp"
+#include "rtgnav_core/executor.hpp"
+#include "rtgnav_testing/child_process.hpp"
 #include "rtgnav_testing/component_fixture.hpp"
 #include "sensor_msgs/msg/point_cloud2.hpp"
 #include "std_msgs/msg/string.hpp"
@@ -33,7 +38,7 @@ struct Recording {
 };
 
 // What terrain_sim would publish at (x, y, psi) over a 0.1 m/m ramp in x.
-Recording record_scan(double x, double y, double psi, rtgnav::Time stamp) {
+Recording record_scan(double x, double y, double psi, rtgnav::Time stamp, int horizontal_samples = 256) {
   rtgnav::terrain::TerrainGrid truth = rtgnav::terrain::TerrainGrid::covering({0, 0}, {30, 30}, 0.05);
   for (size_t row = 0; row < truth.rows(); ++row) {
     for (size_t col = 0; col < truth.cols(); ++col) truth.height_at_node(col, row) = float(0.1 * truth.node_position(col, row).x());
@@ -41,7 +46,7 @@ Recording record_scan(double x, double y, double psi, rtgnav::Time stamp) {
   const auto pose = rtgnav::terrain::SurfaceMapper(truth).pose(x, y, psi);
   const Eigen::Vector3d position(x, y, pose.height_m);
   rtgnav::sim::LidarParameters lidar;
-  lidar.horizontal_samples = 256;
+  lidar.horizontal_samples = horizontal_samples;
   const auto points = rtgnav::sim::Lidar(truth, lidar).scan(position + pose.normal, pose.orientation);
   Recording r;
   r.odom.header().stamp(stamp.to_msg());
@@ -143,3 +148,101 @@ TEST(TerrainPerceptionComponent, SeedsTheMapFromAPriorOnItsTopicAndRefusesAMalfo
 }
 
 }  // namespace
+
+namespace {
+
+// Resident memory of this process [MiB], from /proc/self/status.
+double resident_mib() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmRSS:") {
+      double kib = 0;
+      status >> kib;
+      return kib / 1024.0;
+    }
+    status.ignore(1 << 12, '\n');
+  }
+  return NAN;
+}
+
+std::shared_ptr<rtgnav::SubscriptionBase> subscription_to(rtgnav::Node& node, const std::string& topic) {
+  for (auto& executable : node.get_executables()) {
+    auto subscription = std::dynamic_pointer_cast<rtgnav::SubscriptionBase>(executable);
+    if (subscription && subscription->get_topic_name() == topic) return subscription;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+// Load (issue 12): 32 x 1024 clouds at 50 Hz for 10 s over DDS from another participant,
+// into perception running in real time with a 0.1 m octree, which inserts one in well over
+// 20 ms (at 0.2 m it kept up with this scan: 500 of 500 taken). Its queue keeps the newest 5
+// (points_queue_depth): memory stays flat, every cloud is either taken or counted as
+// dropped, and the map still grows.
+TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCountsWhatItDrops) {
+  rtgnav_test::isolate_dds();
+  auto perception_context = rtgnav::Context::make();
+  auto sensor_context = rtgnav::Context::make();
+  auto perception = rtgnav::load_component(
+      kComponent, rtgnav::NodeOptions().with_context(perception_context)
+                      .append_parameter_override("map.size_m", std::vector<double>{30.0, 30.0})
+                      .append_parameter_override("octree_resolution_m", 0.1)
+                      .append_parameter_override("filter.voxel_leaf_m", 0.1));
+  auto sensor = std::make_shared<rtgnav::Node>("flood_sensor", rtgnav::NodeOptions().with_context(sensor_context));
+  auto points = sensor->create_publisher<sensor_msgs::msg::PointCloud2>("/points", rtgnav::SensorDataQoS());
+  auto odom = sensor->create_publisher<nav_msgs::msg::Odometry>("/odom", rtgnav::SensorDataQoS());
+  ASSERT_TRUE(rtgnav_test::wait_until(
+      [&] { return points->get_subscription_count() == 1 && odom->get_subscription_count() == 1; }));
+  std::vector<uint32_t> maps;  // map versions seen
+  std::mutex maps_mutex;
+  auto map_reader = sensor->create_subscription<rtgnav_msgs::msg::TerrainMap>(
+      "/terrain/map", rtgnav::TransientLocalQoS(1), [&](const rtgnav_msgs::msg::TerrainMap& m) {
+        std::lock_guard<std::mutex> lock(maps_mutex);
+        maps.push_back(m.map_version());
+      });
+  rtgnav::SingleThreadedExecutor perception_executor, sensor_executor;
+  perception_executor.add_node(perception);
+  sensor_executor.add_node(sensor);
+  std::thread perception_thread([&] { perception_executor.spin(); });
+  std::thread sensor_thread([&] { sensor_executor.spin(); });
+
+  Recording scan = record_scan(15, 15, 0, rtgnav::Time(0), 1024);
+  constexpr int kClouds = 500;  // 10 s at 50 Hz
+  double rss_after_2_s = NAN;
+  auto tick = std::chrono::steady_clock::now();
+  for (int i = 0; i < kClouds; ++i) {
+    const auto stamp = sensor->now().to_msg();
+    scan.odom.header().stamp(stamp);
+    scan.cloud.header().stamp(stamp);
+    odom->publish(scan.odom);
+    points->publish(scan.cloud);
+    if (i == 100) rss_after_2_s = resident_mib();
+    tick += 20ms;
+    std::this_thread::sleep_until(tick);
+  }
+  std::this_thread::sleep_for(1s);  // the last queued clouds are inserted
+  const double rss_end = resident_mib();
+  perception_executor.cancel();
+  sensor_executor.cancel();
+  perception_thread.join();
+  sensor_thread.join();
+
+  const auto cloud_subscription = subscription_to(*perception, "/points");
+  ASSERT_NE(cloud_subscription, nullptr);
+  const uint64_t taken = cloud_subscription->dds_message_count(), dropped = cloud_subscription->dropped_message_count();
+  std::printf("%d clouds published: %llu taken, %llu dropped; resident %.1f MiB after 2 s, %.1f MiB at the end\n",
+              kClouds, static_cast<unsigned long long>(taken), static_cast<unsigned long long>(dropped),
+              rss_after_2_s, rss_end);
+  EXPECT_GT(dropped, 0u) << "a 50 Hz flood is more than a 0.1 m octree can take";
+  EXPECT_GT(taken, 20u);
+  // Every cloud taken or counted; the ones a best-effort link lost before the first taken
+  // one would not be (none expected on loopback).
+  EXPECT_LE(taken + dropped, uint64_t(kClouds));
+  EXPECT_GE(taken + dropped, uint64_t(kClouds - 5));
+  EXPECT_LT(rss_end - rss_after_2_s, 50.0) << "a queue of 5 clouds of 0.5 MB: memory stays flat";
+  std::lock_guard<std::mutex> lock(maps_mutex);
+  ASSERT_FALSE(maps.empty());
+  EXPECT_GE(maps.back(), 20u) << "the map still grows from the clouds it takes";
+}

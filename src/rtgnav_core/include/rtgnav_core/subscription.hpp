@@ -8,6 +8,7 @@
 #include <atomic>
 #include <deque>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -44,6 +45,10 @@ class SubscriptionBase : public Executable {
   uint64_t dds_message_count() const { return dds_count_.load(); }
   // Publishers on the topic whose QoS this subscription could not match (DDS reported).
   uint64_t incompatible_qos_count() const { return incompatible_qos_.load(); }
+  // Messages published to this subscription that its callback never got: dropped from a
+  // keep-last queue full of newer ones (the oldest go first), or lost on a best-effort link.
+  // Counted from the gaps in each DDS writer's sequence numbers, after its first sample.
+  uint64_t dropped_message_count() const { return intra_dropped_.load() + dds_dropped_.load(); }
 
  protected:
   // Must be called by the derived constructor (it needs the derived virtuals).
@@ -53,6 +58,7 @@ class SubscriptionBase : public Executable {
 
  private:
   void deliver_intra_process(const std::shared_ptr<const void>& message);
+  void count_dropped_before(const Gid& writer, int64_t sequence);
   struct ReaderListener;
 
   std::shared_ptr<Context> context_;
@@ -72,6 +78,8 @@ class SubscriptionBase : public Executable {
   std::deque<std::shared_ptr<const void>> intra_queue_;
   std::atomic<bool> dds_data_{false};
   std::atomic<uint64_t> intra_count_{0}, dds_count_{0}, incompatible_qos_{0};
+  std::atomic<uint64_t> intra_dropped_{0}, dds_dropped_{0};
+  std::map<Gid, int64_t> last_sequence_;  // per DDS writer; taken on the executor only
 };
 
 template <typename T>
