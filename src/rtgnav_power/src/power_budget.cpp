@@ -49,8 +49,17 @@ PowerBudgetEvents PowerBudget::add_sample(double time_s, double consumed_w, doub
   if (warned_reserve_ && soc > reserve + options_.reserve_warning_margin + options_.resume_margin) {
     warned_reserve_ = false;  // a new episode may warn again
   }
-  if (!hold_ && soc <= reserve) hold_ = events.hold_started = true;
-  if (hold_ && soc >= reserve + options_.resume_margin) {
+  // Hold while the rover can still stop above the reserve: the rest of the trajectory's
+  // draw is not known here, the present one is.
+  const double net_discharge_w = consumed_w - available_w;
+  const double above_reserve_wh = battery_.energy_wh() - reserve * config_.battery.capacity_wh;
+  const double seconds_to_reserve =
+      above_reserve_wh <= 0 ? 0.0 : net_discharge_w > 0 ? above_reserve_wh * 3600.0 / net_discharge_w : INFINITY;
+  if (!hold_ && (soc <= reserve || seconds_to_reserve <= options_.hold_lead_s)) {
+    hold_ = events.hold_started = true;
+    events.seconds_to_reserve = seconds_to_reserve;
+  }
+  if (hold_ && soc >= reserve + options_.resume_margin && seconds_to_reserve > options_.hold_lead_s) {
     hold_ = false;
     events.hold_released = true;
   }

@@ -30,6 +30,7 @@ class PowerBudgetComponent : public rtgnav::Node {
     sample_timeout_s_ = budget_options.sample_timeout_s;
     budget_options.reserve_warning_margin = declare_parameter<double>("reserve_warning_margin", 0.05);
     budget_options.resume_margin = declare_parameter<double>("resume_margin", 0.05);
+    budget_options.hold_lead_s = declare_parameter<double>("hold_lead_s", budget_options.hold_lead_s);
     budget_ = std::make_unique<PowerBudget>(config_, budget_options);
     const double rate_hz = declare_parameter<double>("rate_hz", 10.0, positive("rate_hz"));
     forecast_horizon_s_ = declare_parameter<double>("forecast_horizon_s", 60.0);
@@ -82,8 +83,9 @@ class PowerBudgetComponent : public rtgnav::Node {
                   100 * config_.battery.reserve);
     }
     if (events.hold_started) {
-      RTGNAV_WARN(get_logger(), "battery reserve reached (%.1f %%): requesting a hold to recharge",
-                  100 * status.battery_soc);
+      RTGNAV_WARN(get_logger(), "battery at %.1f %%, %.1f s from its reserve of %.1f %% at this draw: "
+                  "requesting a hold to recharge", 100 * status.battery_soc, events.seconds_to_reserve,
+                  100 * config_.battery.reserve);
     }
     if (events.hold_released) RTGNAV_INFO(get_logger(), "battery recharged to %.1f %%: hold released", 100 * status.battery_soc);
   }

@@ -35,7 +35,9 @@ TEST(PowerBudget, HoldAtTheReserveUntilRecharged) {
   config.battery.capacity_wh = 1.0;
   config.battery.soc0 = 0.21;
   config.battery.reserve = 0.2;
-  PowerBudget budget(config);
+  PowerBudgetOptions options;
+  options.hold_lead_s = 0;  // only the reserve itself
+  PowerBudget budget(config, options);
   bool hold_started = false;
   double t = 0;
   for (; t < 3.0 && !hold_started; t += 0.1) hold_started = budget.add_sample(t, 236.0, 200.0).hold_started;
@@ -48,6 +50,56 @@ TEST(PowerBudget, HoldAtTheReserveUntilRecharged) {
   EXPECT_TRUE(released);
   EXPECT_GE(budget.status(t).battery_soc, 0.25);
   EXPECT_FALSE(budget.status(t).hold_requested);
+}
+
+// Energy safety (issue 12): the hold starts hold_lead_s before the reserve at the present
+// discharge, so a rover that stops within that time never goes below it.
+TEST(PowerBudget, TheHoldStartsTheLeadTimeBeforeTheReserveAndTheBatteryStaysAboveIt) {
+  PowerConfig config;
+  config.battery.capacity_wh = 1.0;
+  config.battery.soc0 = 0.23;  // 0.03 Wh above the reserve: 3 s at 36 W net
+  config.battery.reserve = 0.2;
+  PowerBudgetOptions options;
+  options.hold_lead_s = 2.0;
+  PowerBudget budget(config, options);
+  double t = 0, hold_at_s = NAN;
+  for (int i = 0; i <= 40 && std::isnan(hold_at_s); ++i, t = 0.05 * i) {
+    const auto events = budget.add_sample(t, 236.0, 200.0);
+    if (events.hold_started) {
+      hold_at_s = t;
+      EXPECT_LE(events.seconds_to_reserve, 2.0);
+      EXPECT_GT(events.seconds_to_reserve, 1.9) << "at the first sample within the lead";
+    }
+  }
+  // 0.03 Wh - 36 W * t = 36 W * 2 s  ->  t = 1 s.
+  EXPECT_NEAR(hold_at_s, 1.0, 0.051);
+  // Braking within 1.5 s: the draw falls linearly to the base load (164 W < 200 W available).
+  double lowest_soc = 1.0;
+  for (double s = 0.05; s <= 6.0; s += 0.05) {
+    const double consumed_w = s < 1.5 ? 236.0 - (236.0 - 164.0) * s / 1.5 : 164.0;
+    budget.add_sample(hold_at_s + s, consumed_w, 200.0);
+    lowest_soc = std::min(lowest_soc, budget.status(hold_at_s + s).battery_soc);
+  }
+  EXPECT_GT(lowest_soc, 0.2) << "never below the reserve";
+  EXPECT_GE(budget.status(hold_at_s + 6.0).battery_soc, 0.25);
+  EXPECT_FALSE(budget.status(hold_at_s + 6.0).hold_requested) << "released at reserve + resume_margin";
+}
+
+// A hold begun high above the reserve (a draw that would reach it within the lead) is not
+// released while that draw goes on, only once the rover stands and charges.
+TEST(PowerBudget, AHoldForAHeavyDrawLastsWhileTheDrawDoes) {
+  PowerConfig config;
+  config.battery.capacity_wh = 1.0;
+  config.battery.soc0 = 0.5;  // 0.3 Wh above the reserve: 2.7 s at 400 W net
+  config.battery.reserve = 0.2;
+  config.battery.max_discharge_w = 0;
+  PowerBudgetOptions options;
+  options.hold_lead_s = 3.0;
+  PowerBudget budget(config, options);
+  EXPECT_TRUE(budget.add_sample(0.0, 600.0, 200.0).hold_started);
+  EXPECT_FALSE(budget.add_sample(0.5, 600.0, 200.0).hold_released) << "soc 0.44, over reserve + resume_margin";
+  EXPECT_TRUE(budget.status(0.5).hold_requested);
+  EXPECT_TRUE(budget.add_sample(1.0, 164.0, 200.0).hold_released) << "standing, charging";
 }
 
 TEST(PowerBudget, PlannedProfileIsInterpolatedAndBadSamplesRejected) {

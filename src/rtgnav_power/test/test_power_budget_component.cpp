@@ -60,24 +60,24 @@ TEST(PowerBudgetComponent, CountsAnEpisodeOverTheCapAndKeepsTheBattery) {
 
 TEST(PowerBudgetComponent, RequestsAHoldAtTheReserveAndFallsBackWhenSamplesStop) {
   const std::string config_path = "/tmp/rtgnav_power_budget_test_" + std::to_string(getpid()) + ".yaml";
-  std::ofstream(config_path) << "power:\n  battery: {capacity_wh: 1.0, soc0: 0.21, reserve: 0.2}\n";
+  std::ofstream(config_path) << "power:\n  battery: {capacity_wh: 1.0, soc0: 0.25, reserve: 0.2}\n";
   ComponentFixture fixture(kComponent, {.parameters = {{"power_config_file", config_path}}});
   auto& status = fixture.record<PowerStatus>("/power/status");
   fixture.publish_every<PowerSample>("/power/measured", 100ms,
                                      std::function<std::optional<PowerSample>(size_t)>([&](size_t i) {
-                                       if (i >= 15) return std::optional<PowerSample>();  // then silence
+                                       if (i >= 30) return std::optional<PowerSample>();  // then silence
                                        return std::optional<PowerSample>(sample(fixture.now(), 236.0, 200.0));
                                      }));
-  // 0.01 Wh above the reserve at 36 W lasts 1 s.
-  ASSERT_TRUE(status.wait_until([](const PowerStatus& s) { return s.hold_requested(); }, 2s));
+  // 0.05 Wh above the reserve at 36 W lasts 5 s: the hold comes hold_lead_s (3 s) before.
+  ASSERT_TRUE(status.wait_until([](const PowerStatus& s) { return s.hold_requested(); }, 3s));
   EXPECT_EQ(status.last()->state(), rtgnav_msgs::msg::PowerStatus_Constants::STATE_RECHARGING);
-  EXPECT_NEAR(fixture.now().seconds(), 1.2, 0.11);
-  // Samples stop at 1.5 s; 1 s later the nominal cap stands in. (Before the first sample
+  EXPECT_NEAR(fixture.now().seconds(), 2.1, 0.11);
+  // Samples stop at 3 s; 1 s later the nominal cap stands in. (Before the first sample
   // the status is nominal too, which is why the stamp is part of the predicate.)
   ASSERT_TRUE(status.wait_until(
-      [](const PowerStatus& s) { return s.nominal_fallback() && rtgnav::Time(s.header().stamp()).seconds() > 1.5; },
+      [](const PowerStatus& s) { return s.nominal_fallback() && rtgnav::Time(s.header().stamp()).seconds() > 3.0; },
       3s));
-  EXPECT_NEAR(fixture.now().seconds(), 2.6, 0.11);
+  EXPECT_NEAR(fixture.now().seconds(), 4.1, 0.11);
   EXPECT_DOUBLE_EQ(status.last()->available_w(), 200.0);
   EXPECT_EQ(status.last()->state(), rtgnav_msgs::msg::PowerStatus_Constants::STATE_STALE);
   std::remove(config_path.c_str());

@@ -3,9 +3,11 @@
 //
 // Each measured sample holds until the next (zero-order hold): the battery integrates
 // P_avail - P_cons over the interval, an episode over the cap starts when P_cons first
-// exceeds the limit and ends when it falls back. At the battery reserve a hold is
-// requested (the planner waits at zero velocity) until the state of charge is back at
-// reserve + resume_margin.
+// exceeds the limit and ends when it falls back. A hold is requested (the planner waits
+// at zero velocity, charging) before the battery reaches its reserve: once what is left
+// above the reserve would last no longer than hold_lead_s at the present net discharge
+// (the time the rover needs to stop), or at the reserve itself; it is released when the
+// state of charge is back at reserve + resume_margin.
 #pragma once
 
 #include <optional>
@@ -19,6 +21,7 @@ namespace rtgnav::power {
 struct PowerBudgetOptions {
   double reserve_warning_margin = 0.05;  // warn this far above the reserve [state of charge]
   double resume_margin = 0.05;           // release the hold this far above the reserve
+  double hold_lead_s = 3.0;              // hold this long before the reserve at the present discharge [s]
   double sample_timeout_s = 1.0;         // no sample for longer: report the nominal cap
 };
 
@@ -29,6 +32,7 @@ struct PowerBudgetEvents {
   bool reserve_approached = false;  // state of charge fell to reserve + warning margin
   bool hold_started = false;
   bool hold_released = false;
+  double seconds_to_reserve = 0;  // at hold_started: at the discharge then (infinite at the reserve)
 };
 
 struct PowerBudgetStatus {
