@@ -104,6 +104,8 @@ class PlannerComponent : public Node {
         });
     power_subscription_ = create_subscription<rtgnav_msgs::msg::PowerStatus>(
         "/power/status", QoS(10), [this](const rtgnav_msgs::msg::PowerStatus& status) {
+          // A report with a battery in it (a default message has none).
+          if (status.battery_capacity_wh() > 0 && std::isfinite(status.battery_soc())) battery_soc_ = status.battery_soc();
           if (status.hold_requested() && !holding_) {
             holding_ = true;
             hold();
@@ -257,8 +259,13 @@ class PlannerComponent : public Node {
                                   odom_->twist().twist().angular().z()};
       }
       request.goal_pose = {goal_.pose().position().x(), goal_.pose().position().y(), yaw_of(goal_.pose().orientation())};
+      // The energy budget starts from the battery as power_budget reports it now, not as
+      // the configuration had it at the start (a replan late in a drive planned on a full
+      // battery's charge).
+      power::PowerConfig power_now = power_;
+      if (battery_soc_) power_now.battery.soc0 = std::clamp(*battery_soc_, 0.0, 1.0);
       const Time asked = now();
-      const planner::Plan plan = planner::plan_trajectory(grid, mapper, power_, request, mode_, config_,
+      const planner::Plan plan = planner::plan_trajectory(grid, mapper, power_now, request, mode_, config_,
                                                           clearance.get());
       planning_latency_s_ = (now() - asked).seconds();
       publish_plan(plan, mapper, start_time);
@@ -324,6 +331,7 @@ class PlannerComponent : public Node {
   }
 
   power::PowerConfig power_;
+  std::optional<double> battery_soc_;  // from /power/status, once it came
   planner::PlannerMode mode_ = planner::PlannerMode::Energy;
   planner::PlannerConfig config_;
   double power_sample_period_s_ = 0.1;

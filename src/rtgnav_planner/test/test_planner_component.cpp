@@ -1,7 +1,10 @@
 // planner in isolation: a map, odometry and a goal in; /trajectory, /plan and the status out.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 
 #include "geometry_msgs/msg/pose_stamped.hpp"
 #include "nav_msgs/msg/odometry.hpp"
@@ -232,6 +235,35 @@ TEST(PlannerComponent, ReplansForANewObstacleAndHoldsWhenPowerBudgetAsks) {
   ASSERT_TRUE(trajectory.wait_for(4, 2s));
   EXPECT_FALSE(trajectory.last()->piece_is_wait()[0]) << "released: on to the goal";
   EXPECT_EQ(status.last()->state(), rtgnav_msgs::msg::PlannerStatus_Constants::STATE_PLANNED);
+}
+
+// The energy budget starts from the battery power_budget reports, not from the
+// configuration's soc0: with 150 W available, driving the flat (about 160 W) drains a
+// 0.5 Wh battery, which covers a 12 m drive when full but not at 21 % over its 20 % reserve.
+TEST(PlannerComponent, TheEnergyBudgetStartsFromTheBatteryPowerBudgetReports) {
+  const std::string config_path = testing::TempDir() + "planner_small_battery.yaml";
+  std::ofstream(config_path) << "power:\n  limit_w: 150.0\n"
+                                "  battery: {capacity_wh: 0.5, soc0: 1.0, reserve: 0.2, max_discharge_w: 60.0}\n";
+  ComponentFixture fixture("rtgnav_planner::PlannerComponent", {.parameters = {{"power_config_file", config_path}}});
+  auto& trajectory = fixture.record<rtgnav_msgs::msg::SplineTrajectory>("/trajectory", rtgnav::TransientLocalQoS(1));
+  fixture.publish("/terrain/map", open_map(), rtgnav::TransientLocalQoS(1));
+  fixture.publish("/odom", at(4, 4), rtgnav::SensorDataQoS());
+  fixture.publish("/goal_pose", goal(16, 4), rtgnav::TransientLocalQoS(1));
+  ASSERT_TRUE(trajectory.wait_for(1, 2s));
+  const auto waits = [](const rtgnav_msgs::msg::SplineTrajectory& t) {
+    return std::count(t.piece_is_wait().begin(), t.piece_is_wait().end(), true);
+  };
+  EXPECT_EQ(waits(*trajectory.last()), 0) << "a full battery covers the drive";
+
+  rtgnav_msgs::msg::PowerStatus power;
+  power.battery_capacity_wh(0.5);
+  power.battery_soc(0.21);
+  fixture.publish("/power/status", power);
+  fixture.advance(100ms);
+  fixture.publish("/goal_pose", goal(16, 5), rtgnav::TransientLocalQoS(1));
+  ASSERT_TRUE(trajectory.wait_for(2, 2s));
+  EXPECT_EQ(waits(*trajectory.last()), 1) << "at 21 %: it waits to recharge first";
+  std::remove(config_path.c_str());
 }
 
 // A replan from the rover's odometry starts at the odometry's instant, not at the time it
