@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # The test command (README quick start): on a fresh Debian 12 machine, as root, it
 # installs the Debian packages rtgnav needs, builds the workspace, runs every test with
-# colcon and prints the results. Exits non-zero when a test fails or no test ran.
+# colcon and prints the results, then fuzzes every target for 5 s (fuzz.sh) and runs the
+# unit tests under AddressSanitizer and UBSan (test_sanitized.sh --skip-long). Exits
+# non-zero when a test fails, no test ran, a fuzz target finds something or a sanitizer
+# reports.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$here/env.sh"
@@ -22,6 +25,21 @@ set +e
 result_rc=${PIPESTATUS[0]}  # non-zero when any test failed, whatever the summary's wording
 set -e
 
+# Issue 12: a short fuzz run of every target (fuzz.sh), and the unit tests built with
+# AddressSanitizer and UBSan (test_sanitized.sh, without its two 5-minute tests).
+set +e
+"$here/fuzz.sh" --seconds 5
+fuzz_rc=$?
+"$here/test_sanitized.sh" --skip-long > log/test-sanitized.txt 2>&1
+sanitized_rc=$?
+set -e
+if [ "$sanitized_rc" -eq 0 ]; then
+  echo "sanitized: $(grep -E '^Summary: .* tests' log/test-sanitized.txt | tail -1)"
+else
+  grep -E 'ERROR: (Address|Leak)Sanitizer|runtime error|\[  FAILED  \]|Summary:' log/test-sanitized.txt | head -40
+  echo "test.sh: the sanitized unit tests failed (log/test-sanitized.txt)" >&2
+fi
+
 summary=$(grep -E '^Summary: ' log/test-result.txt | tail -1)
 total=$(sed -nE 's/^Summary: ([0-9]+) tests.*/\1/p' <<<"$summary")
 # "1 failure" but "2 failures": the plural is optional.
@@ -38,5 +56,9 @@ if [ "$total" -eq 0 ]; then
 fi
 if [ "$failed" -ne 0 ] || [ "$test_rc" -ne 0 ] || [ "$result_rc" -ne 0 ]; then
   echo "test.sh: tests failed (colcon test exit code $test_rc, test-result $result_rc)" >&2
+  exit 1
+fi
+if [ "$fuzz_rc" -ne 0 ] || [ "$sanitized_rc" -ne 0 ]; then
+  echo "test.sh: fuzz.sh exit code $fuzz_rc, test_sanitized.sh exit code $sanitized_rc" >&2
   exit 1
 fi

@@ -4,16 +4,32 @@
 # UndefinedBehaviorSanitizer, every report fatal); RTGNAV_SANITIZE=thread for
 # ThreadSanitizer. Builds into build_sanitize_<name>/ first (launch_scripts/build.sh), then
 # runs the tests there. Exits non-zero when a test fails or a sanitizer reports.
+#
+#   launch_scripts/test_sanitized.sh [--skip-long]
+#
+# --skip-long (what test.sh, and so CI, runs): without the two tests that take 5 minutes
+# instrumented, the composed missions of MissionEndToEnd.EnergyPlanner... and the NMPC
+# benchmark's JSON run; they run in the full variant.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$here/env.sh"
 cd "$rtgnav_root"
 
+ctest_exclude=()
+case "${1:-}" in
+  --skip-long) ctest_exclude=(-E 'MissionEndToEnd[.]EnergyPlanner|rtgnav_bench_nmpc_json') ;;
+  "") ;;
+  *) echo "test_sanitized.sh: unknown option '$1' (--skip-long)" >&2; exit 2 ;;
+esac
 export RTGNAV_SANITIZE="${RTGNAV_SANITIZE:-address,undefined}"
 name=${RTGNAV_SANITIZE//,/_}
 packages=(rtgnav_core rtgnav_testing rtgnav_power rtgnav_terrain rtgnav_sim rtgnav_perception
           rtgnav_planner rtgnav_nmpc rtgnav_tools)
-"$here/build.sh" --packages-up-to "${packages[@]}"
+# The interface packages (generated type support, no rtgnav logic) are taken from the normal
+# build, uninstrumented like Debian's libraries: instrumenting them is most of the build time.
+RTGNAV_SANITIZE= "$here/build.sh"
+set +u; source install/setup.bash; set -u
+"$here/build.sh" --packages-select "${packages[@]}"
 
 suppressions="$rtgnav_root/config/sanitizers"
 # new_delete_type_mismatch=0: Fast DDS 2.9 itself (not instrumented, Debian's build) deletes
@@ -27,7 +43,7 @@ rm -rf "build_sanitize_$name"/*/Testing "build_sanitize_$name"/*/test_results
 set +e
 "${RTGNAV_COLCON[@]}" test --metas colcon.meta --parallel-workers 1 --build-base "build_sanitize_$name" \
   --install-base "install_sanitize_$name" --packages-select "${packages[@]}" \
-  --event-handlers console_cohesion+ --ctest-args --output-on-failure
+  --event-handlers console_cohesion+ --ctest-args --output-on-failure "${ctest_exclude[@]}"
 test_rc=$?
 "${RTGNAV_COLCON[@]}" test-result --test-result-base "build_sanitize_$name" | tee "log/test-result-sanitize-$name.txt"
 result_rc=${PIPESTATUS[0]}

@@ -241,7 +241,9 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
   // one would not be (none expected on loopback).
   EXPECT_LE(taken + dropped, uint64_t(kClouds));
   EXPECT_GE(taken + dropped, uint64_t(kClouds - 5));
+#ifndef __SANITIZE_ADDRESS__
   EXPECT_LT(rss_end - rss_after_2_s, 50.0) << "a queue of 5 clouds of 0.5 MB: memory stays flat";
+#endif  // AddressSanitizer keeps freed memory in its 256 MiB quarantine: there RSS grew by 275 MiB
   std::lock_guard<std::mutex> lock(maps_mutex);
   ASSERT_FALSE(maps.empty());
   EXPECT_GE(maps.back(), 20u) << "the map still grows from the clouds it takes";
