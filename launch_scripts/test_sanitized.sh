@@ -7,9 +7,10 @@
 #
 #   launch_scripts/test_sanitized.sh [--skip-long]
 #
-# --skip-long (what test.sh, and so CI, runs): without the two tests that take 5 minutes
-# instrumented, the composed missions of MissionEndToEnd.EnergyPlanner... and the NMPC
-# benchmark's JSON run; they run in the full variant.
+# --skip-long (what test.sh, and so CI, runs): without the three tests that take minutes
+# instrumented, the composed missions of MissionEndToEnd.EnergyPlanner... and
+# MissionEndToEnd.TheBatteryStays..., and the NMPC benchmark's JSON run; they run in the
+# full variant.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$here/env.sh"
@@ -17,7 +18,7 @@ cd "$rtgnav_root"
 
 ctest_exclude=()
 case "${1:-}" in
-  --skip-long) ctest_exclude=(-E 'MissionEndToEnd[.]EnergyPlanner|rtgnav_bench_nmpc_json') ;;
+  --skip-long) ctest_exclude=(-E 'MissionEndToEnd[.](EnergyPlanner|TheBatteryStays)|rtgnav_bench_nmpc_json') ;;
   "") ;;
   *) echo "test_sanitized.sh: unknown option '$1' (--skip-long)" >&2; exit 2 ;;
 esac

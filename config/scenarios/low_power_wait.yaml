@@ -1,6 +1,5 @@
 # A small battery and a weak, low sun: the route's climbs need more energy than the
-# sources give while driving, so the plan must wait to recharge (waiting segments are
-# still to come in rtgnav_planner: today the plan reports its minimum state of charge).
+# sources give while driving, so the plan must wait to recharge (its waiting pieces).
 scenario: {name: low_power_wait, seed: 9}
 terrain:
   size_m: [40.0, 30.0]

@@ -89,7 +89,11 @@ MissionMetrics evaluate_mission(const MissionLog& log, const terrain::SurfaceMap
       if (sample.consumed_w > m.power_limit_w) m.violation_s += dt;
     }
   }
-  for (const auto& reading : log.battery) m.min_soc = std::min(m.min_soc, reading.soc);
+  for (size_t i = 0; i < log.battery.size(); ++i) {
+    m.min_soc = std::min(m.min_soc, log.battery[i].soc);
+    const double until_s = i + 1 < log.battery.size() ? std::min(log.battery[i + 1].t_s, end_s) : end_s;
+    if (log.battery[i].hold_requested && until_s > log.battery[i].t_s) m.hold_s += until_s - log.battery[i].t_s;
+  }
 
   double planning_s = 0;
   int plans = 0;
@@ -109,11 +113,12 @@ std::string to_json(const MissionMetrics& m) {
   std::snprintf(buffer, sizeof buffer,
                 "{\"planner\": \"%s\", \"reached_goal\": %s, \"ending\": \"%s\", \"p_pmax_w\": %.3f, \"p_tmax_w\": %.3f, "
                 "\"power_limit_w\": %.3f, \"e_y_rms_m\": %.4f, \"e_vx_rms_m_s\": %.4f, \"plan_time_ms\": %.2f, "
-                "\"duration_s\": %.3f, \"energy_wh\": %.4f, \"violation_s\": %.3f, \"min_soc\": %.4f, \"replans\": %d, "
+                "\"duration_s\": %.3f, \"energy_wh\": %.4f, \"violation_s\": %.3f, \"min_soc\": %.4f, \"hold_s\": %.2f, "
+                "\"replans\": %d, "
                 "\"sim_time_s\": %.3f, \"wall_time_s\": %.3f}",
                 m.planner.c_str(), m.reached_goal ? "true" : "false", m.ending.c_str(), m.p_pmax_w, m.p_tmax_w,
                 m.power_limit_w, m.e_y_rms_m, m.e_vx_rms_m_s, m.plan_time_ms, m.duration_s, m.energy_wh, m.violation_s,
-                m.min_soc, m.replans, m.sim_time_s, m.wall_time_s);
+                m.min_soc, m.hold_s, m.replans, m.sim_time_s, m.wall_time_s);
   return buffer;
 }
 

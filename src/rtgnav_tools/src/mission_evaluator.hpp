@@ -37,6 +37,7 @@ struct MissionMetrics {
   double energy_wh = 0;        // measured power integrated over the mission
   double violation_s = 0;      // time the measured power spent above the cap
   double min_soc = 1;
+  double hold_s = 0;           // time power_budget held the rover to recharge (each report holds to the next)
   int replans = 0;
   double sim_time_s = 0, wall_time_s = 0;
 };

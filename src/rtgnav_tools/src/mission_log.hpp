@@ -26,6 +26,7 @@ struct PowerMeasurement {
 struct BatteryReading {
   double t_s;
   double soc, limit_w;            // /power/status
+  bool hold_requested = false;    // power_budget asks the rover to stand and recharge
 };
 
 struct TrackedTrajectory {

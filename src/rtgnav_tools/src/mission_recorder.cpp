@@ -42,7 +42,8 @@ MissionRecorder::MissionRecorder(const NodeOptions& options, MissionLog& log)
       });
   s.status = node_->create_subscription<rtgnav_msgs::msg::PowerStatus>(
       "/power/status", QoS(10), [this](const rtgnav_msgs::msg::PowerStatus& status) {
-        log_.battery.push_back({Time(status.header().stamp()).seconds(), status.battery_soc(), status.limit_w()});
+        log_.battery.push_back(
+            {Time(status.header().stamp()).seconds(), status.battery_soc(), status.limit_w(), status.hold_requested()});
       });
   s.trajectory = node_->create_subscription<rtgnav_msgs::msg::SplineTrajectory>(
       "/trajectory", TransientLocalQoS(1), [this](const rtgnav_msgs::msg::SplineTrajectory& message) {

@@ -20,9 +20,9 @@ namespace {
 
 const std::string kScenario = std::string(RTGNAV_SCENARIO_DIR) + "/mission_small.yaml";
 
-MissionMetrics run(planner::PlannerMode mode) {
-  const ScenarioWorld world = load_scenario_world(kScenario);
-  const MissionLog log = run_mission(kScenario, world, mode, {});
+MissionMetrics run(planner::PlannerMode mode, const std::string& scenario = kScenario) {
+  const ScenarioWorld world = load_scenario_world(scenario);
+  const MissionLog log = run_mission(scenario, world, mode, {});
   const terrain::SurfaceMapper truth(world.terrain.grid, rover_footprint(world.power.rover));
   MissionMetrics metrics = evaluate_mission(log, truth, world.power);
   metrics.planner = planner::to_string(mode);
@@ -55,6 +55,17 @@ TEST(MissionEndToEnd, EnergyPlannerReachesTheGoalWithinTheCapAndTheBaselineDoesN
   EXPECT_EQ(again.energy_wh, energy.energy_wh);
   EXPECT_EQ(again.replans, energy.replans);
   EXPECT_EQ(again.sim_time_s, energy.sim_time_s);
+}
+
+// Energy safety (issue 12): the rover draws 60 % more rolling resistance than the model the
+// plans are made on, on a small battery in a weak sun; power_budget's hold stops it before
+// the reserve, it recharges, and it still reaches the goal with the battery above it all along.
+TEST(MissionEndToEnd, TheBatteryStaysAboveItsReserveWhenTheRoverDrawsMoreThanPlanned) {
+  const std::string scenario = std::string(RTGNAV_SCENARIO_DIR) + "/low_power_mismatch.yaml";
+  const MissionMetrics energy = run(planner::PlannerMode::Energy, scenario);
+  EXPECT_TRUE(energy.reached_goal) << energy.ending;
+  EXPECT_GE(energy.min_soc, load_scenario_world(scenario).power.battery.reserve);
+  EXPECT_GT(energy.hold_s, 0.0) << "the plans alone did not keep it there: power_budget held the rover";
 }
 
 // `rtgnav mission --out`'s files for one run drawn as the four plots (looked at by hand:

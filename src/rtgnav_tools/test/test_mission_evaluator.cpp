@@ -32,7 +32,8 @@ TEST(MissionEvaluator, KnownOffsetsPowerAndPlansGiveTheirMetrics) {
   for (double t = 0; t <= 26.0 + 1e-9; t += 0.1) {
     log.power.push_back({t, t < 10.0 - 1e-9 ? 100.0 : t < 12.0 - 1e-9 ? 210.0 : 150.0});
   }
-  log.battery = {{0.0, 0.9, 200}, {10.0, 0.85, 200}, {20.0, 0.87, 200}};
+  // A hold asked at 10 s, released at 20 s: 10 s held.
+  log.battery = {{0.0, 0.9, 200, false}, {10.0, 0.85, 200, true}, {20.0, 0.87, 200, false}};
   log.plans = {{1.0, true, 0.1, ""}, {2.0, false, 0.0, "no path"}, {3.0, true, 0.3, ""}};
   log.ending = MissionEnding::ReachedGoal;
   log.goal_time_s = 26.0;
@@ -48,6 +49,7 @@ TEST(MissionEvaluator, KnownOffsetsPowerAndPlansGiveTheirMetrics) {
   const double expected_wh = (100 * 9.9 + 0.05 * (100 + 210) + 210 * 1.9 + 0.05 * (210 + 150) + 150 * 14.0) / 3600;
   EXPECT_NEAR(m.energy_wh, expected_wh, 1e-9);
   EXPECT_DOUBLE_EQ(m.min_soc, 0.85);
+  EXPECT_NEAR(m.hold_s, 10.0, 1e-12);
   EXPECT_NEAR(m.plan_time_ms, 200.0, 1e-9) << "the mean of the plans made";
   EXPECT_EQ(m.replans, 0);
   EXPECT_NEAR(m.duration_s, 25.0, 1e-9);
