@@ -12,3 +12,4 @@ nmpc_tracker:
     max_failures: 3               # fallbacks in a row before braking to a stop
     power_margin_w: 1.0           # power_aware: the power rows aim this far under the cap
     stale_trajectory_s: 1.0       # refuse a /trajectory that ended more than this before it arrived
+    power_status_timeout_s: 1.0   # no /power/status this long (power_budget gone): the configured nominal cap

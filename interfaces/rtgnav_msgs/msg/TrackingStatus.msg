@@ -24,3 +24,5 @@ int32 solver_status             # Ipopt::ApplicationReturnStatus
 float64 commanded_speed_m_s     # body speed sent on /cmd_vel [m/s]
 float64 commanded_yaw_rate_rad_s  # body yaw rate sent on /cmd_vel [rad/s]
 float64 power_bias_w            # measured - model power the power-aware mode corrects by [W]
+float64 power_limit_w           # the cap the power-aware mode holds the horizon to now [W]
+bool nominal_power_fallback     # no /power/status for power_status_timeout_s: the configured nominal cap

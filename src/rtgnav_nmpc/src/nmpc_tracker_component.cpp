@@ -63,6 +63,7 @@ class NmpcTrackerComponent : public Node {
     config.nmpc.omega_max_rad_s = limits.omega_max_rad_s;
     config.nmpc.a_max_m_s2 = limits.a_lon_max_m_s2;
     stale_after_s_ = declare_parameter<double>("stale_trajectory_s", 1.0);
+    power_status_timeout_s_ = declare_parameter<double>("power_status_timeout_s", 1.0);
     controller_ = std::make_unique<nmpc::NmpcController>(config, power_);
     controller_->set_power_limit(power_.cap_w());  // until /power/status
     mode_ = config.nmpc.power_aware ? Tracking::MODE_POWER_AWARE : Tracking::MODE_PAPER;
@@ -76,6 +77,11 @@ class NmpcTrackerComponent : public Node {
         "/odom", SensorDataQoS(), [this](std::shared_ptr<const nav_msgs::msg::Odometry> odom) { measure(std::move(odom)); });
     power_subscription_ = create_subscription<rtgnav_msgs::msg::PowerStatus>(
         "/power/status", QoS(10), [this](const rtgnav_msgs::msg::PowerStatus& status) {
+          last_power_status_ = now();
+          if (nominal_fallback_) {
+            nominal_fallback_ = false;
+            RTGNAV_INFO(get_logger(), "/power/status is back: tracking on its cap again");
+          }
           if (std::isfinite(status.limit_w())) controller_->set_power_limit(status.limit_w());
           // The bias pairs the power with the motion state of the same instant: a state a
           // tick off around a command change is tens of watts off (measured: jumps of 2 W
@@ -163,7 +169,20 @@ class NmpcTrackerComponent : public Node {
     return nullptr;
   }
 
+  // power_budget gone quiet (killed, or its link cut): the last cap it sent may be anything
+  // by now, the configured nominal one is what the rover was built for.
+  void fall_back_to_nominal_cap_when_power_status_stops() {
+    if (nominal_fallback_ || !last_power_status_ || (now() - *last_power_status_).seconds() <= power_status_timeout_s_) {
+      return;
+    }
+    nominal_fallback_ = true;
+    controller_->set_power_limit(power_.cap_w());
+    RTGNAV_WARN(get_logger(), "no /power/status for %.1f s: tracking on the configured nominal cap %.1f W",
+                power_status_timeout_s_, power_.cap_w());
+  }
+
   void control() {
+    fall_back_to_nominal_cap_when_power_status_stops();
     if (pending_ && now() >= pending_->start) {
       Pending next = std::move(*pending_);
       pending_.reset();
@@ -208,6 +227,8 @@ class NmpcTrackerComponent : public Node {
     status.commanded_speed_m_s(out.v_body_m_s);
     status.commanded_yaw_rate_rad_s(out.omega_body_rad_s);
     status.power_bias_w(controller_->power_bias_w());
+    status.power_limit_w(controller_->power_limit_w());
+    status.nominal_power_fallback(nominal_fallback_);
     status_publisher_->publish(status);
     if (!out.warning.empty() && out.warning != last_warning_) RTGNAV_WARN(get_logger(), "%s", out.warning.c_str());
     last_warning_ = out.warning;
@@ -217,6 +238,9 @@ class NmpcTrackerComponent : public Node {
   std::unique_ptr<nmpc::NmpcController> controller_;
   uint8_t mode_ = Tracking::MODE_PAPER;
   double stale_after_s_ = 1.0;
+  double power_status_timeout_s_ = 1.0;
+  std::optional<Time> last_power_status_;
+  bool nominal_fallback_ = false;
   std::optional<nmpc::SplineReference> reference_;
   struct Pending {
     nmpc::SplineReference reference;

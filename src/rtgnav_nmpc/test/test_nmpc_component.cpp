@@ -140,6 +140,33 @@ TEST(NmpcTrackerComponent, BadOdometryAndBadTrajectoriesStopTheRoverWithAWarning
 // The power-aware bias pairs each /power/status with the odometry of its sample's instant
 // (consumed_stamp): the first pairing sets the bias to measured minus the model at that
 // state; a sample without odometry of its own instant teaches nothing.
+// power_budget killed (issue 12): its last cap stands only power_status_timeout_s (1 s);
+// then the configured nominal cap, said in the status and the log, until it is back.
+TEST(NmpcTrackerComponent, FallsBackToTheNominalCapWhenPowerStatusStops) {
+  auto options = untimed();
+  options.parameters.emplace_back("mode", std::string("power_aware"));
+  ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", options);
+  auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
+  rtgnav_msgs::msg::PowerStatus power;
+  power.limit_w(150.0);
+  for (int i = 0; i < 5; ++i) {
+    fixture.publish("/power/status", power, rtgnav::QoS(10));
+    fixture.advance(100ms);
+  }
+  ASSERT_TRUE(status.last());
+  EXPECT_DOUBLE_EQ(status.last()->power_limit_w(), 150.0);
+  EXPECT_FALSE(status.last()->nominal_power_fallback());
+  fixture.advance(500ms);  // 0.6 s since the last: within the timeout
+  EXPECT_DOUBLE_EQ(status.last()->power_limit_w(), 150.0);
+  fixture.advance(600ms);
+  EXPECT_DOUBLE_EQ(status.last()->power_limit_w(), 200.0) << "the paper's rover's nominal cap";
+  EXPECT_TRUE(status.last()->nominal_power_fallback());
+  fixture.publish("/power/status", power, rtgnav::QoS(10));
+  fixture.advance(50ms);
+  EXPECT_DOUBLE_EQ(status.last()->power_limit_w(), 150.0) << "back";
+  EXPECT_FALSE(status.last()->nominal_power_fallback());
+}
+
 TEST(NmpcTrackerComponent, PowerAwareBiasPairsThePowerWithTheOdometryOfItsInstant) {
   auto options = untimed();
   options.parameters.emplace_back("mode", std::string("power_aware"));

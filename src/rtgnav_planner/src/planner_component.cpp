@@ -68,6 +68,7 @@ class PlannerComponent : public Node {
     max_lookahead_s_ = declare_parameter<double>("replan_max_lookahead_s", 3.0);
     // Plans keep this far under the cap: the perceived map's slopes are not the ground's.
     config_.optimizer.cap_headroom_w = declare_parameter<double>("power_headroom_w", 1.0);
+    power_status_timeout_s_ = declare_parameter<double>("power_status_timeout_s", power_status_timeout_s_);
     if (!(config_.optimizer.cap_headroom_w >= 0)) {
       throw std::invalid_argument("planner: parameter 'power_headroom_w' must be >= 0 W");
     }
@@ -105,6 +106,7 @@ class PlannerComponent : public Node {
     power_subscription_ = create_subscription<rtgnav_msgs::msg::PowerStatus>(
         "/power/status", QoS(10), [this](const rtgnav_msgs::msg::PowerStatus& status) {
           // A report with a battery in it (a default message has none).
+          last_power_status_ = now();
           if (status.battery_capacity_wh() > 0 && std::isfinite(status.battery_soc())) battery_soc_ = status.battery_soc();
           if (status.hold_requested() && !holding_) {
             holding_ = true;
@@ -264,6 +266,7 @@ class PlannerComponent : public Node {
       // battery's charge).
       power::PowerConfig power_now = power_;
       if (battery_soc_) power_now.battery.soc0 = std::clamp(*battery_soc_, 0.0, 1.0);
+      warn_when_power_status_stopped();
       const Time asked = now();
       const planner::Plan plan = planner::plan_trajectory(grid, mapper, power_now, request, mode_, config_,
                                                           clearance.get());
@@ -330,7 +333,21 @@ class PlannerComponent : public Node {
     return terrain::SurfaceMapper(grid, {power_.rover.footprint_length_m, power_.rover.footprint_width_m});
   }
 
+  // power_budget gone quiet (killed, or its link cut): say what the plan is made on.
+  void warn_when_power_status_stopped() {
+    const bool stopped = last_power_status_ && (now() - *last_power_status_).seconds() > power_status_timeout_s_;
+    if (stopped && !warned_power_status_stopped_) {
+      RTGNAV_WARN(get_logger(), "no /power/status for %.1f s: planning on the configured nominal cap %.1f W and the "
+                  "last reported charge %.1f %%", (now() - *last_power_status_).seconds(), power_.cap_w(),
+                  100 * battery_soc_.value_or(power_.battery.soc0));
+    }
+    warned_power_status_stopped_ = stopped;
+  }
+
   power::PowerConfig power_;
+  std::optional<Time> last_power_status_;
+  double power_status_timeout_s_ = 1.0;
+  bool warned_power_status_stopped_ = false;
   std::optional<double> battery_soc_;  // from /power/status, once it came
   planner::PlannerMode mode_ = planner::PlannerMode::Energy;
   planner::PlannerConfig config_;

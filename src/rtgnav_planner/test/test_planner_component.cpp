@@ -263,6 +263,16 @@ TEST(PlannerComponent, TheEnergyBudgetStartsFromTheBatteryPowerBudgetReports) {
   fixture.publish("/goal_pose", goal(16, 5), rtgnav::TransientLocalQoS(1));
   ASSERT_TRUE(trajectory.wait_for(2, 2s));
   EXPECT_EQ(waits(*trajectory.last()), 1) << "at 21 %: it waits to recharge first";
+
+  // power_budget gone quiet (issue 12): the next plan says what it is made on (this one,
+  // from the moving rover on that low battery, is refused: no stop before the reserve).
+  fixture.advance(1500ms);
+  testing::internal::CaptureStderr();
+  fixture.publish("/goal_pose", goal(16, 4), rtgnav::TransientLocalQoS(1));
+  fixture.advance(300ms);
+  const std::string log = testing::internal::GetCapturedStderr();
+  EXPECT_NE(log.find("no /power/status for 1.6 s: planning on the configured nominal cap 210.0 W and the last "
+                     "reported charge 21.0 %"), std::string::npos) << log;
   std::remove(config_path.c_str());
 }
 

@@ -80,6 +80,7 @@ class NmpcController {
   // Power-aware mode: the cap now, and a measured power sample with the measured motion
   // state it was drawn at: the bias is a filtered mean of measured - model(state).
   void set_power_limit(double limit_w) { power_limit_w_ = limit_w; }
+  double power_limit_w() const { return power_limit_w_; }
   void add_power_measurement(double measured_w, const power::MotionState& measured_state);
   double power_bias_w() const { return power_bias_w_; }
   // Forget the warm start (a new trajectory).
