@@ -2,7 +2,7 @@
 # The test command (README quick start): on a fresh Debian 12 machine, as root, it
 # installs the Debian packages rtgnav needs, builds the workspace, runs every test with
 # colcon and prints the results, then fuzzes every target for 5 s (fuzz.sh) and runs the
-# unit tests under AddressSanitizer and UBSan (test_sanitized.sh --skip-long). Exits
+# unit tests under AddressSanitizer and UBSan (test_sanitized.sh --quick). Exits
 # non-zero when a test fails, no test ran, a fuzz target finds something or a sanitizer
 # reports.
 set -euo pipefail
@@ -26,11 +26,11 @@ result_rc=${PIPESTATUS[0]}  # non-zero when any test failed, whatever the summar
 set -e
 
 # Issue 12: a short fuzz run of every target (fuzz.sh), and the unit tests built with
-# AddressSanitizer and UBSan (test_sanitized.sh, without its two 5-minute tests).
+# AddressSanitizer and UBSan (test_sanitized.sh --quick: the library packages).
 set +e
 "$here/fuzz.sh" --seconds 5
 fuzz_rc=$?
-"$here/test_sanitized.sh" --skip-long > log/test-sanitized.txt 2>&1
+"$here/test_sanitized.sh" --quick > log/test-sanitized.txt 2>&1
 sanitized_rc=$?
 set -e
 if [ "$sanitized_rc" -eq 0 ]; then

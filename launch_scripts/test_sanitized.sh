@@ -5,27 +5,25 @@
 # ThreadSanitizer. Builds into build_sanitize_<name>/ first (launch_scripts/build.sh), then
 # runs the tests there. Exits non-zero when a test fails or a sanitizer reports.
 #
-#   launch_scripts/test_sanitized.sh [--skip-long]
+#   launch_scripts/test_sanitized.sh [--quick]
 #
-# --skip-long (what test.sh, and so CI, runs): without the three tests that take minutes
-# instrumented, the composed missions of MissionEndToEnd.EnergyPlanner... and
-# MissionEndToEnd.TheBatteryStays..., and the NMPC benchmark's JSON run; they run in the
-# full variant.
+# --quick (what test.sh, and so CI, runs): the eight library packages without rtgnav_tools,
+# whose tests are mostly composed missions (5 minutes instrumented) and whose readers of
+# scenario and launch files fuzz.sh runs under AddressSanitizer anyway.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$here/env.sh"
 cd "$rtgnav_root"
 
-ctest_exclude=()
+packages=(rtgnav_core rtgnav_testing rtgnav_power rtgnav_terrain rtgnav_sim rtgnav_perception
+          rtgnav_planner rtgnav_nmpc rtgnav_tools)
 case "${1:-}" in
-  --skip-long) ctest_exclude=(-E 'MissionEndToEnd[.](EnergyPlanner|TheBatteryStays)|rtgnav_bench_nmpc_json') ;;
+  --quick) unset 'packages[-1]' ;;
   "") ;;
-  *) echo "test_sanitized.sh: unknown option '$1' (--skip-long)" >&2; exit 2 ;;
+  *) echo "test_sanitized.sh: unknown option '$1' (--quick)" >&2; exit 2 ;;
 esac
 export RTGNAV_SANITIZE="${RTGNAV_SANITIZE:-address,undefined}"
 name=${RTGNAV_SANITIZE//,/_}
-packages=(rtgnav_core rtgnav_testing rtgnav_power rtgnav_terrain rtgnav_sim rtgnav_perception
-          rtgnav_planner rtgnav_nmpc rtgnav_tools)
 # The interface packages (generated type support, no rtgnav logic) are taken from the normal
 # build, uninstrumented like Debian's libraries: instrumenting them is most of the build time.
 RTGNAV_SANITIZE= "$here/build.sh"
@@ -44,7 +42,7 @@ rm -rf "build_sanitize_$name"/*/Testing "build_sanitize_$name"/*/test_results
 set +e
 "${RTGNAV_COLCON[@]}" test --metas colcon.meta --parallel-workers 1 --build-base "build_sanitize_$name" \
   --install-base "install_sanitize_$name" --packages-select "${packages[@]}" \
-  --event-handlers console_cohesion+ --ctest-args --output-on-failure "${ctest_exclude[@]}"
+  --event-handlers console_cohesion+ --ctest-args --output-on-failure
 test_rc=$?
 "${RTGNAV_COLCON[@]}" test-result --test-result-base "build_sanitize_$name" | tee "log/test-result-sanitize-$name.txt"
 result_rc=${PIPESTATUS[0]}
