@@ -23,7 +23,8 @@ if [ -n "${RTGNAV_SANITIZE:-}" ]; then
   # allocates would be freed wrongly (ASan: heap-buffer-overflow in handmade_aligned_free).
   # glibc's malloc is 16-byte aligned, all Eigen needs without AVX: keep plain malloc.
   flags+=" -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
-  # -g1: line tables, all a sanitizer's report needs (the 9 packages: 378 s to build, 516 s with -g).
+  # -g1: line tables, all a sanitizer's report needs (the 9 packages: 378 s to build with
+  # ccache off; 516 s with -g and ccache partly warm).
   cmake_args+=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 $flags"
                "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 $flags"
                "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=$RTGNAV_SANITIZE"
