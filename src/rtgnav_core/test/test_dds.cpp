@@ -196,6 +196,7 @@ TEST_F(DdsTest, BareFastDdsReaderDecodesChatterAndDiscoveryInfo) {
 
   std::vector<std::string> messages;
   std::set<std::string> node_names;
+  size_t talker_writers = 0;  // in the latest sample: the node comes first, its writer in a later update
   const bool got_both = wait_until([&] {
     std_msgs::msg::String message;
     rmw_dds_common::msg::ParticipantEntitiesInfo info;
@@ -207,12 +208,13 @@ TEST_F(DdsTest, BareFastDdsReaderDecodesChatterAndDiscoveryInfo) {
       if (!sample.valid_data) continue;
       for (const auto& node : info.node_entities_info_seq()) {
         node_names.insert(node.node_namespace().to_string() + "|" + node.node_name().to_string());
-        EXPECT_EQ(node.writer_gid_seq().size(), 1u) << "the talker's one writer";
+        if (node.node_name().to_string() == "talker") talker_writers = node.writer_gid_seq().size();
       }
     }
-    return messages.size() >= 3 && node_names.count("/|talker");
+    return messages.size() >= 3 && node_names.count("/|talker") && talker_writers == 1;
   });
   EXPECT_TRUE(got_both) << talker.output();
+  EXPECT_EQ(talker_writers, 1u) << "the talker's one writer";
   ASSERT_FALSE(messages.empty());
   EXPECT_EQ(messages.front().rfind("Hello World: ", 0), 0u);
   participant->delete_contained_entities();
