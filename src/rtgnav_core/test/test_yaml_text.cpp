@@ -42,6 +42,12 @@ TEST(YamlText, TextThatReadsAsNothingIsAnErrorAtItsFirstCharacter) {
   EXPECT_EQ(error_line("a: [1, 2"), 1) << "yaml-cpp's own syntax errors pass through";
 }
 
+// A directory opens as an empty stream: it must not read as an empty document.
+TEST(YamlText, ADirectoryIsNoFile) {
+  EXPECT_THROW(rtgnav::load_yaml_file(testing::TempDir()), YAML::BadFile);
+  EXPECT_THROW(rtgnav::load_yaml_file(testing::TempDir() + "no_such_file.yaml"), YAML::BadFile);
+}
+
 // The parameter file that made load_parameter_file loop for ever (yaml-cpp's LoadAll),
 // taking memory as it went: now an error naming the file and the line.
 TEST(YamlText, AParameterFileWithAStrayCommaIsAnErrorNotAHang) {

@@ -2,7 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
@@ -207,11 +206,13 @@ PowerConfig parse_power_config(const std::string& yaml_text, const std::string& 
 }
 
 PowerConfig load_power_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ":0: cannot read the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_power_config(text.str(), path);
+  std::string text;
+  try {
+    text = rtgnav::read_yaml_text_file(path);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(path + ":0: cannot read the file");
+  }
+  return parse_power_config(text, path);
 }
 
 }  // namespace rtgnav::power

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -104,13 +105,18 @@ inline YAML::Node load_yaml_document(const std::string& text) {
   return documents.empty() ? YAML::Node() : documents.front();
 }
 
-// The single document of a file; YAML::BadFile when it cannot be read.
-inline YAML::Node load_yaml_file(const std::string& path) {
+// The whole text of a file; YAML::BadFile when it cannot be read. A directory too: an
+// ifstream opens one and reads it as empty, which would load as an empty document.
+inline std::string read_yaml_text_file(const std::string& path) {
+  std::error_code ignored;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw YAML::BadFile(path);
+  if (!in || std::filesystem::is_directory(path, ignored)) throw YAML::BadFile(path);
   std::stringstream text;
   text << in.rdbuf();
-  return load_yaml_document(text.str());
+  return text.str();
 }
+
+// The single document of a file; YAML::BadFile when it cannot be read.
+inline YAML::Node load_yaml_file(const std::string& path) { return load_yaml_document(read_yaml_text_file(path)); }
 
 }  // namespace rtgnav
