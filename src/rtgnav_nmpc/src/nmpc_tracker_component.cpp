@@ -14,6 +14,7 @@
 #include "geometry_msgs/msg/twist.hpp"
 #include "nav_msgs/msg/odometry.hpp"
 #include "rtgnav_core/component.hpp"
+#include "rtgnav_core/silence_watch.hpp"
 #include "rtgnav_msgs/msg/power_status.hpp"
 #include "rtgnav_msgs/msg/spline_trajectory.hpp"
 #include "rtgnav_msgs/msg/tracking_status.hpp"
@@ -63,7 +64,7 @@ class NmpcTrackerComponent : public Node {
     config.nmpc.omega_max_rad_s = limits.omega_max_rad_s;
     config.nmpc.a_max_m_s2 = limits.a_lon_max_m_s2;
     stale_after_s_ = declare_parameter<double>("stale_trajectory_s", 1.0);
-    power_status_timeout_s_ = declare_parameter<double>("power_status_timeout_s", 1.0);
+    power_status_ = SilenceWatch(declare_parameter<double>("power_status_timeout_s", 1.0));
     controller_ = std::make_unique<nmpc::NmpcController>(config, power_);
     controller_->set_power_limit(power_.cap_w());  // until /power/status
     mode_ = config.nmpc.power_aware ? Tracking::MODE_POWER_AWARE : Tracking::MODE_PAPER;
@@ -77,7 +78,7 @@ class NmpcTrackerComponent : public Node {
         "/odom", SensorDataQoS(), [this](std::shared_ptr<const nav_msgs::msg::Odometry> odom) { measure(std::move(odom)); });
     power_subscription_ = create_subscription<rtgnav_msgs::msg::PowerStatus>(
         "/power/status", QoS(10), [this](const rtgnav_msgs::msg::PowerStatus& status) {
-          last_power_status_ = now();
+          power_status_.heard(now());
           if (nominal_fallback_) {
             nominal_fallback_ = false;
             RTGNAV_INFO(get_logger(), "/power/status is back: tracking on its cap again");
@@ -172,13 +173,11 @@ class NmpcTrackerComponent : public Node {
   // power_budget gone quiet (killed, or its link cut): the last cap it sent may be anything
   // by now, the configured nominal one is what the rover was built for.
   void fall_back_to_nominal_cap_when_power_status_stops() {
-    if (nominal_fallback_ || !last_power_status_ || (now() - *last_power_status_).seconds() <= power_status_timeout_s_) {
-      return;
-    }
+    if (nominal_fallback_ || !power_status_.silent(now())) return;
     nominal_fallback_ = true;
     controller_->set_power_limit(power_.cap_w());
     RTGNAV_WARN(get_logger(), "no /power/status for %.1f s: tracking on the configured nominal cap %.1f W",
-                power_status_timeout_s_, power_.cap_w());
+                power_status_.timeout_s(), power_.cap_w());
   }
 
   void control() {
@@ -238,8 +237,7 @@ class NmpcTrackerComponent : public Node {
   std::unique_ptr<nmpc::NmpcController> controller_;
   uint8_t mode_ = Tracking::MODE_PAPER;
   double stale_after_s_ = 1.0;
-  double power_status_timeout_s_ = 1.0;
-  std::optional<Time> last_power_status_;
+  SilenceWatch power_status_;
   bool nominal_fallback_ = false;
   std::optional<nmpc::SplineReference> reference_;
   struct Pending {

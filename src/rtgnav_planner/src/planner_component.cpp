@@ -18,6 +18,7 @@
 #include "nav_msgs/msg/odometry.hpp"
 #include "nav_msgs/msg/path.hpp"
 #include "rtgnav_core/component.hpp"
+#include "rtgnav_core/silence_watch.hpp"
 #include "rtgnav_msgs/msg/planner_status.hpp"
 #include "rtgnav_msgs/msg/power_status.hpp"
 #include "rtgnav_terrain/terrain_map_message.hpp"
@@ -68,7 +69,7 @@ class PlannerComponent : public Node {
     max_lookahead_s_ = declare_parameter<double>("replan_max_lookahead_s", 3.0);
     // Plans keep this far under the cap: the perceived map's slopes are not the ground's.
     config_.optimizer.cap_headroom_w = declare_parameter<double>("power_headroom_w", 1.0);
-    power_status_timeout_s_ = declare_parameter<double>("power_status_timeout_s", power_status_timeout_s_);
+    power_status_ = SilenceWatch(declare_parameter<double>("power_status_timeout_s", 1.0));
     if (!(config_.optimizer.cap_headroom_w >= 0)) {
       throw std::invalid_argument("planner: parameter 'power_headroom_w' must be >= 0 W");
     }
@@ -105,8 +106,8 @@ class PlannerComponent : public Node {
         });
     power_subscription_ = create_subscription<rtgnav_msgs::msg::PowerStatus>(
         "/power/status", QoS(10), [this](const rtgnav_msgs::msg::PowerStatus& status) {
+          power_status_.heard(now());
           // A report with a battery in it (a default message has none).
-          last_power_status_ = now();
           if (status.battery_capacity_wh() > 0 && std::isfinite(status.battery_soc())) battery_soc_ = status.battery_soc();
           if (status.hold_requested() && !holding_) {
             holding_ = true;
@@ -335,18 +336,17 @@ class PlannerComponent : public Node {
 
   // power_budget gone quiet (killed, or its link cut): say what the plan is made on.
   void warn_when_power_status_stopped() {
-    const bool stopped = last_power_status_ && (now() - *last_power_status_).seconds() > power_status_timeout_s_;
+    const bool stopped = power_status_.silent(now());
     if (stopped && !warned_power_status_stopped_) {
       RTGNAV_WARN(get_logger(), "no /power/status for %.1f s: planning on the configured nominal cap %.1f W and the "
-                  "last reported charge %.1f %%", (now() - *last_power_status_).seconds(), power_.cap_w(),
+                  "last reported charge %.1f %%", power_status_.silent_for_s(now()), power_.cap_w(),
                   100 * battery_soc_.value_or(power_.battery.soc0));
     }
     warned_power_status_stopped_ = stopped;
   }
 
   power::PowerConfig power_;
-  std::optional<Time> last_power_status_;
-  double power_status_timeout_s_ = 1.0;
+  SilenceWatch power_status_;
   bool warned_power_status_stopped_ = false;
   std::optional<double> battery_soc_;  // from /power/status, once it came
   planner::PlannerMode mode_ = planner::PlannerMode::Energy;
