@@ -50,12 +50,12 @@ PowerBudgetEvents PowerBudget::add_sample(double time_s, double consumed_w, doub
     warned_reserve_ = false;  // a new episode may warn again
   }
   // Hold while the rover can still stop above the reserve: the rest of the trajectory's
-  // draw is not known here, the present one is.
+  // draw is not known here, the present one is. At or below the reserve it is 0 s away.
   const double net_discharge_w = consumed_w - available_w;
   const double above_reserve_wh = battery_.energy_wh() - reserve * config_.battery.capacity_wh;
   const double seconds_to_reserve =
       above_reserve_wh <= 0 ? 0.0 : net_discharge_w > 0 ? above_reserve_wh * 3600.0 / net_discharge_w : INFINITY;
-  if (!hold_ && (soc <= reserve || seconds_to_reserve <= options_.hold_lead_s)) {
+  if (!hold_ && seconds_to_reserve <= options_.hold_lead_s) {
     hold_ = events.hold_started = true;
     events.seconds_to_reserve = seconds_to_reserve;
   }

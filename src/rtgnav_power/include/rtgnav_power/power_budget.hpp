@@ -32,7 +32,7 @@ struct PowerBudgetEvents {
   bool reserve_approached = false;  // state of charge fell to reserve + warning margin
   bool hold_started = false;
   bool hold_released = false;
-  double seconds_to_reserve = 0;  // at hold_started: at the discharge then (infinite at the reserve)
+  double seconds_to_reserve = 0;  // at hold_started: at the net discharge then (0 at or below the reserve)
 };
 
 struct PowerBudgetStatus {
