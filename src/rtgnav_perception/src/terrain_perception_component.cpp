@@ -145,14 +145,15 @@ class TerrainPerceptionComponent : public Node {
 
   // At the first drop, then at most every 10 s while clouds are still being dropped.
   void report_dropped_clouds() {
-    ++clouds_taken_;
+    const uint64_t taken =
+        points_subscription_->intra_process_message_count() + points_subscription_->dds_message_count();
     const uint64_t dropped = points_subscription_->dropped_message_count();
     const auto now_steady = std::chrono::steady_clock::now();
     if (dropped == reported_dropped_ || (reported_dropped_ > 0 && now_steady < next_drop_report_)) return;
     RTGNAV_WARN(get_logger(),
                 "%llu point cloud(s) dropped so far, %llu taken: they come faster than they are inserted "
                 "(the oldest go first; queue depth %zu)",
-                static_cast<unsigned long long>(dropped), static_cast<unsigned long long>(clouds_taken_),
+                static_cast<unsigned long long>(dropped), static_cast<unsigned long long>(taken),
                 points_subscription_->get_qos().depth());
     reported_dropped_ = dropped;
     next_drop_report_ = now_steady + std::chrono::seconds(10);
@@ -197,7 +198,7 @@ class TerrainPerceptionComponent : public Node {
   double mount_height_m_ = 1.0;
   std::string save_path_, last_warning_;
   uint64_t published_version_ = 0;
-  uint64_t clouds_taken_ = 0, reported_dropped_ = 0;
+  uint64_t reported_dropped_ = 0;
   std::chrono::steady_clock::time_point next_drop_report_;
   std::shared_ptr<Publisher<rtgnav_msgs::msg::TerrainMap>> map_publisher_;
   std::shared_ptr<Publisher<nav_msgs::msg::OccupancyGrid>> grid_publisher_;

@@ -167,9 +167,8 @@ double resident_mib() {
 }
 
 std::shared_ptr<rtgnav::SubscriptionBase> subscription_to(rtgnav::Node& node, const std::string& topic) {
-  for (auto& executable : node.get_executables()) {
-    auto subscription = std::dynamic_pointer_cast<rtgnav::SubscriptionBase>(executable);
-    if (subscription && subscription->get_topic_name() == topic) return subscription;
+  for (auto& subscription : node.get_subscriptions()) {
+    if (subscription->get_topic_name() == topic) return subscription;
   }
   return nullptr;
 }
@@ -232,9 +231,10 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
   const auto cloud_subscription = subscription_to(*perception, "/points");
   ASSERT_NE(cloud_subscription, nullptr);
   const uint64_t taken = cloud_subscription->dds_message_count(), dropped = cloud_subscription->dropped_message_count();
-  std::printf("%d clouds published: %llu taken, %llu dropped; resident %.1f MiB after 2 s, %.1f MiB at the end\n",
-              kClouds, static_cast<unsigned long long>(taken), static_cast<unsigned long long>(dropped),
-              rss_after_2_s, rss_end);
+  std::printf("%d clouds of %zu bytes published: %llu taken, %llu dropped; resident %.1f MiB after 2 s, "
+              "%.1f MiB at the end\n",
+              kClouds, scan.cloud.data().size(), static_cast<unsigned long long>(taken),
+              static_cast<unsigned long long>(dropped), rss_after_2_s, rss_end);
   EXPECT_GT(dropped, 0u) << "a 50 Hz flood is more than a 0.1 m octree can take";
   EXPECT_GT(taken, 20u);
   // Every cloud taken or counted; the ones a best-effort link lost before the first taken
@@ -242,7 +242,7 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
   EXPECT_LE(taken + dropped, uint64_t(kClouds));
   EXPECT_GE(taken + dropped, uint64_t(kClouds - 5));
 #ifndef __SANITIZE_ADDRESS__
-  EXPECT_LT(rss_end - rss_after_2_s, 50.0) << "a queue of 5 clouds of 0.5 MB: memory stays flat";
+  EXPECT_LT(rss_end - rss_after_2_s, 50.0) << "a queue of 5 clouds: memory stays flat";
 #endif  // AddressSanitizer keeps freed memory in its 256 MiB quarantine: there RSS grew by 275 MiB
   std::lock_guard<std::mutex> lock(maps_mutex);
   ASSERT_FALSE(maps.empty());
