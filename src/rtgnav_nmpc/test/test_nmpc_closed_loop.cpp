@@ -269,14 +269,19 @@ TEST(NmpcController, FallsBackThenStopsAndRefusesBadInput) {
 
 namespace {
 
+// Rest to rest from (0, 0) to (1, 0) in 4 s.
+nmpc::SplineReference one_metre_ahead() {
+  planner::BoundaryState<3> from, to;
+  to.position = {1.0, 0.0, 0.0};
+  return nmpc::SplineReference(planner::QuinticSpline<3>::minimum_jerk(from, to, {}, {4.0}));
+}
+
 // Past the reference's end with its goal behind the rover (an overshoot on a final climb):
 // a forward-only rover must turn to it, not stand (the NMPC's horizon sees no way forward).
 TEST(NmpcController, PastTheEndWithTheGoalBehindTurnsToItAndDrivesWithinTheMissionsTolerance) {
   const terrain::TerrainGrid map = ground(0.0);
   const terrain::SurfaceMapper mapper(map);
-  planner::BoundaryState<3> from, to;
-  to.position = {1.0, 0.0, 0.0};
-  const nmpc::SplineReference reference(planner::QuinticSpline<3>::minimum_jerk(from, to, {}, {4.0}));
+  const nmpc::SplineReference reference = one_metre_ahead();
   nmpc::NmpcController controller(generous_deadline());
   sim::RoverKinematics rover(mapper, {}, 1.6, 0.1, 0.0);  // 0.6 m past the goal, facing away
   const double dt = controller.config().nmpc.dt_s;
@@ -312,26 +317,20 @@ TEST(NmpcController, PastTheEndWithTheGoalBehindTurnsToItAndDrivesWithinTheMissi
   EXPECT_LE(peak_w, 200.0) << "turning in place within the paper's cap";
 }
 
-}  // namespace
-
-namespace {
-
 // A turn to the goal of one trajectory must not carry over to the next: past the end of a
 // new trajectory with its goal 1 rad off the heading (under a quarter turn), the controller
 // tracks; only a goal behind (over a quarter turn) starts a turn in place.
 TEST(NmpcController, ATurnToTheGoalEndsWhenANewTrajectoryTakesOver) {
   const terrain::TerrainGrid map = ground(0.0);
   const terrain::SurfaceMapper mapper(map);
-  planner::BoundaryState<3> from, to;
-  to.position = {1.0, 0.0, 0.0};
-  const nmpc::SplineReference first(planner::QuinticSpline<3>::minimum_jerk(from, to, {}, {4.0}));
+  const nmpc::SplineReference first = one_metre_ahead();
   nmpc::NmpcController controller(generous_deadline());
   const double end_s = first.duration_s() + 0.1;
   ASSERT_EQ(controller.step({1.6, 0.1, 0.0}, first, end_s, nmpc::angles_on(mapper)).source,
             nmpc::CommandSource::TurningToGoal)
       << "0.6 m past the goal, facing away";
 
-  const nmpc::SplineReference second(planner::QuinticSpline<3>::minimum_jerk(from, to, {}, {4.0}));
+  const nmpc::SplineReference second = one_metre_ahead();
   EXPECT_EQ(controller.step({0.0, 0.0, 0.0}, second, 0.0, nmpc::angles_on(mapper)).source,
             nmpc::CommandSource::Solved);
   const double heading_error_rad = 1.0, distance_m = 0.5;
