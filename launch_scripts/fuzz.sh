@@ -37,14 +37,11 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S tests/fuzz -B build_fuzz -DCMAKE_CXX_COMPILER=clang++-14 "${launcher[@]}" >/dev/null
 start_s=$(date +%s)
-cmake --build build_fuzz -j2 >build_fuzz/build.log 2>&1 || { tail -40 build_fuzz/build.log >&2; exit 1; }
+cmake --build build_fuzz -j2 >build_fuzz/build.log 2>&1 || { tail -40 build_fuzz/build.log >&2; echo "fuzz.sh: the build failed (build_fuzz/build.log)" >&2; exit 1; }
 echo "fuzz.sh: built in $(( $(date +%s) - start_s )) s"
 
-interface_packages=(builtin_interfaces std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs rmw_dds_common
-                    rtgnav_msgs)
-if [ ${#targets[@]} -eq 0 ]; then
-  for pkg in "${interface_packages[@]}"; do targets+=("fuzz_${pkg}_cdr"); done
-  targets+=(fuzz_parameter_file fuzz_launch_file fuzz_scenario)
+if [ ${#targets[@]} -eq 0 ]; then  # every target tests/fuzz/CMakeLists.txt built
+  for exe in build_fuzz/fuzz_*; do [ -x "$exe" ] && [ -f "$exe" ] && targets+=("$(basename "$exe")"); done
 fi
 
 seed() {  # seed TARGET CORPUS_DIR

@@ -18,7 +18,7 @@ cd "$rtgnav_root"
 packages=(rtgnav_core rtgnav_testing rtgnav_power rtgnav_terrain rtgnav_sim rtgnav_perception
           rtgnav_planner rtgnav_nmpc rtgnav_tools)
 case "${1:-}" in
-  --quick) unset 'packages[-1]' ;;
+  --quick) unset 'packages[-1]' ;;  # rtgnav_tools, the last
   "") ;;
   *) echo "test_sanitized.sh: unknown option '$1' (--quick)" >&2; exit 2 ;;
 esac

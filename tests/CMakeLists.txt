@@ -13,9 +13,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(interface_packages
-  builtin_interfaces std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs rmw_dds_common
-  rtgnav_msgs)
+include("${CMAKE_CURRENT_SOURCE_DIR}/interface_packages.cmake")
 set(interface_targets)
 foreach(pkg IN LISTS interface_packages)
   find_package(${pkg} REQUIRED)

@@ -25,8 +25,7 @@ find_package(rtgnav_core REQUIRED)
 get_target_property(rtgnav_core_includes rtgnav_core::rtgnav_core INTERFACE_INCLUDE_DIRECTORIES)
 
 # One static library of instrumented types per interface package, from its installed sources.
-set(interface_packages
-  builtin_interfaces std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs rmw_dds_common rtgnav_msgs)
+include("${CMAKE_CURRENT_SOURCE_DIR}/../interface_packages.cmake")
 foreach(pkg IN LISTS interface_packages)
   find_package(${pkg} REQUIRED)
   get_filename_component(prefix "${${pkg}_DIR}/../../.." ABSOLUTE)

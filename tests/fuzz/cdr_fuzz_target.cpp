@@ -22,11 +22,19 @@ using eprosima::fastrtps::rtps::SerializedPayload_t;
   std::abort();
 }
 
-std::vector<unsigned char> serialized(const FuzzedType& fuzzed, eprosima::fastdds::dds::TopicDataType& type,
-                                      void* sample) {
-  SerializedPayload_t payload(type.getSerializedSizeProvider(sample)());
-  if (!type.serialize(sample, &payload)) fail(fuzzed, "a decoded message does not serialize");
-  return {payload.data, payload.data + payload.length};
+std::vector<unsigned char> serialized_or_fail(const FuzzedType& fuzzed, eprosima::fastdds::dds::TopicDataType& type,
+                                              void* sample) {
+  auto bytes = serialized(type, sample);
+  if (!bytes) fail(fuzzed, "a decoded message does not serialize");
+  return std::move(*bytes);
+}
+
+// As a DataReader hands the bytes of a sample to its type support.
+bool deserializes(eprosima::fastdds::dds::TopicDataType& type, const unsigned char* bytes, size_t size, void* sample) {
+  SerializedPayload_t payload(static_cast<uint32_t>(size));
+  if (size > 0) std::memcpy(payload.data, bytes, size);
+  payload.length = uint32_t(size);
+  return type.deserialize(&payload, sample);
 }
 
 }  // namespace
@@ -36,18 +44,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1 || types.empty()) return 0;
   const FuzzedType& fuzzed = types[data[0] % types.size()];
   const auto type = fuzzed.make();
-  SerializedPayload_t payload(uint32_t(size - 1));
-  if (size > 1) std::memcpy(payload.data, data + 1, size - 1);
-  payload.length = uint32_t(size - 1);
   void* first = type->createData();
-  if (type->deserialize(&payload, first)) {
-    const std::vector<unsigned char> bytes = serialized(fuzzed, *type, first);
-    SerializedPayload_t again(uint32_t(bytes.size()));
-    std::memcpy(again.data, bytes.data(), bytes.size());
-    again.length = uint32_t(bytes.size());
+  if (deserializes(*type, data + 1, size - 1, first)) {
+    const std::vector<unsigned char> bytes = serialized_or_fail(fuzzed, *type, first);
     void* second = type->createData();
-    if (!type->deserialize(&again, second)) fail(fuzzed, "its own serialization of a decoded message is refused");
-    if (serialized(fuzzed, *type, second) != bytes) fail(fuzzed, "decoding its own serialization changed the message");
+    if (!deserializes(*type, bytes.data(), bytes.size(), second)) {
+      fail(fuzzed, "its own serialization of a decoded message is refused");
+    }
+    if (serialized_or_fail(fuzzed, *type, second) != bytes) fail(fuzzed, "decoding its own serialization changed the message");
     type->deleteData(second);
   }
   type->deleteData(first);

@@ -15,16 +15,16 @@ int main(int argc, char** argv) {
   for (size_t index = 0; index < types.size(); ++index) {
     const auto type = types[index].make();
     void* sample = type->createData();
-    eprosima::fastrtps::rtps::SerializedPayload_t payload(type->getSerializedSizeProvider(sample)());
-    if (!type->serialize(sample, &payload)) {
+    const auto bytes = serialized(*type, sample);
+    type->deleteData(sample);
+    if (!bytes) {
       std::fprintf(stderr, "%s: the default message does not serialize\n", types[index].name);
       return 1;
     }
-    type->deleteData(sample);
     const std::string path = std::string(argv[1]) + "/default_" + std::to_string(index);
     std::ofstream out(path, std::ios::binary);
     out.put(char(index));
-    out.write(reinterpret_cast<const char*>(payload.data), payload.length);
+    out.write(reinterpret_cast<const char*>(bytes->data()), std::streamsize(bytes->size()));
     if (!out) {
       std::fprintf(stderr, "%s: cannot write\n", path.c_str());
       return 1;
