@@ -19,6 +19,7 @@ add_library(rtgnav_core SHARED
   src/clock.cpp
   src/component.cpp
   src/context.cpp
+  src/fresh_participant_id.cpp
   src/executor.cpp
   src/graph.cpp
   src/humble_discovery_info_type.cpp

@@ -17,9 +17,13 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <mutex>
+#include <set>
 #include <typeinfo>
 
 #include "dds_guid.hpp"
+#include "fresh_participant_id.hpp"
 #include "rosgraph_msgs/msg/clock.hpp"
 #include "rtgnav_core/graph.hpp"
 #include "rtgnav_core/qos.hpp"
@@ -38,6 +42,17 @@ std::string env(const char* name) {
 
 // Most participants of one domain on one host that discover each other without multicast.
 constexpr uint32_t kLoopbackParticipantsMax = 32;
+
+// The participant ids this process's contexts chose (fresh_participant_id.hpp): Fast DDS
+// refuses a second participant of the process with one of them, whatever its domain.
+std::mutex process_participant_ids_mutex;
+std::map<const void*, uint32_t> process_participant_ids;  // by the context that chose it
+
+std::set<uint32_t> ids_taken_in_process() {
+  std::set<uint32_t> ids;
+  for (const auto& [context, id] : process_participant_ids) ids.insert(id);
+  return ids;
+}
 
 // A secured participant's discovery and handshake traffic, received on one socket: one
 // receiving thread. Fast DDS 2.9's SecurityManager matches each newly discovered
@@ -242,9 +257,26 @@ void Context::create_participant() {
     qos.transport().user_transports = {shm, udp};
     if (!security.properties.empty()) receive_discovery_on_one_socket(qos, *udp);
   }
+  std::unique_lock<std::mutex> ids_lock(process_participant_ids_mutex);
+  std::optional<ParticipantIdLock> machine_ids_lock;  // held until the participant's ports are bound
+  if (qos.wire_protocol().participant_id < 0) {  // not set by a profile: not the id of a process that died
+    machine_ids_lock.emplace();
+    const auto& port = qos.wire_protocol().port;
+    const ParticipantPorts ports{port.portBase, port.domainIDGain, port.participantIDGain, port.offsetd1, port.offsetd3};
+    // A secured participant is found at its initial peers only: the ids they cover.
+    const uint32_t limit = security.properties.empty() ? 120 : kLoopbackParticipantsMax;
+    if (const auto id = fresh_participant_id(ports, static_cast<uint32_t>(domain_id_), limit, ids_taken_in_process())) {
+      qos.wire_protocol().participant_id = static_cast<int32_t>(*id);
+    }
+  }
   participant_listener_ = std::make_unique<ParticipantListener>(*graph_);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos,
                                              participant_listener_.get(), fdds::StatusMask::none());
+  if (participant_ != nullptr && qos.wire_protocol().participant_id >= 0) {
+    process_participant_ids[this] = static_cast<uint32_t>(qos.wire_protocol().participant_id);
+  }
+  machine_ids_lock.reset();
+  ids_lock.unlock();
   if (participant_ == nullptr && !security.properties.empty()) {
     throw ContextError("Fast DDS could not create a secured participant for enclave '" + enclave_ + "' from " +
                        security_settings.enclave_directory + " (see its log above): the permissions must grant " +
@@ -281,6 +313,8 @@ void Context::destroy_participant() {
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
     participant_ = nullptr;
+    std::lock_guard<std::mutex> lock(process_participant_ids_mutex);
+    process_participant_ids.erase(this);
   }
 }
 
