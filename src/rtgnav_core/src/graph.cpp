@@ -111,12 +111,18 @@ void GraphCache::start() {
   });
   // As rmw_dds_common: reliable, transient local, keep last 1.
   const QoS qos = TransientLocalQoS(1);
-  discovery_ = std::make_unique<DiscoveryTopic>(*this);
-  discovery_->participant_gid = to_gid(context_.participant()->guid());
-  discovery_->own_prefix = guid_prefix_of(discovery_->participant_gid);
-  discovery_->writer = context_.dds_publisher()->create_datawriter(topic, to_writer_qos(qos));
-  discovery_->reader = context_.dds_subscriber()->create_datareader(
-      topic, to_reader_qos(qos), discovery_.get(), fdds::StatusMask::data_available());
+  auto discovery = std::make_unique<DiscoveryTopic>(*this);
+  discovery->participant_gid = to_gid(context_.participant()->guid());
+  discovery->own_prefix = guid_prefix_of(discovery->participant_gid);
+  discovery->writer = context_.dds_publisher()->create_datawriter(topic, to_writer_qos(qos));
+  discovery->reader = context_.dds_subscriber()->create_datareader(
+      topic, to_reader_qos(qos), discovery.get(), fdds::StatusMask::data_available());
+  {
+    // Fast DDS's discovery thread reads it (on_remote_endpoint) from the participant's creation
+    // on: handed over whole, under the lock (ThreadSanitizer found it written as it was read).
+    std::lock_guard<std::mutex> lock(mutex_);
+    discovery_ = std::move(discovery);
+  }
   if (discovery_->writer == nullptr || discovery_->reader == nullptr) {
     throw ContextError("cannot create the ros_discovery_info writer and reader");
   }
@@ -185,9 +191,9 @@ void GraphCache::remove_endpoint(const NodeName& node, const Gid& gid) {
 }
 
 void GraphCache::on_remote_endpoint(const EndpointInfo& endpoint, bool present) {
-  if (discovery_ && guid_prefix_of(endpoint.gid) == discovery_->own_prefix) return;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (discovery_ && guid_prefix_of(endpoint.gid) == discovery_->own_prefix) return;
     if (present) {
       EndpointInfo ros = endpoint;
       ros.topic_name = ros_topic_from_dds(endpoint.topic_name);
