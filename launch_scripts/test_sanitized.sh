@@ -9,7 +9,10 @@
 #
 # --quick (what test.sh, and so CI, runs): the eight library packages without rtgnav_tools,
 # whose tests are mostly composed missions (5 minutes instrumented) and whose readers of
-# scenario and launch files fuzz.sh runs under AddressSanitizer anyway.
+# scenario and launch files fuzz.sh runs under AddressSanitizer anyway; and without the
+# three NMPC closed loops (NmpcClosedLoop.*: over 3 of the 5.2 minutes under AddressSanitizer,
+# hundreds of solves of the code the NMPC's other tests solve once each), to keep CI within
+# its 30 minutes.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$here/env.sh"
@@ -17,8 +20,9 @@ cd "$rtgnav_root"
 
 packages=(rtgnav_core rtgnav_testing rtgnav_power rtgnav_terrain rtgnav_sim rtgnav_perception
           rtgnav_planner rtgnav_nmpc rtgnav_tools)
+ctest_exclude=()
 case "${1:-}" in
-  --quick) unset 'packages[-1]' ;;  # rtgnav_tools, the last
+  --quick) unset 'packages[-1]'; ctest_exclude=(-E '^NmpcClosedLoop\.') ;;  # rtgnav_tools, the last
   "") ;;
   *) echo "test_sanitized.sh: unknown option '$1' (--quick)" >&2; exit 2 ;;
 esac
@@ -38,11 +42,17 @@ export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_afte
 export LSAN_OPTIONS="suppressions=$suppressions/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export TSAN_OPTIONS="suppressions=$suppressions/tsan.supp:halt_on_error=1:second_deadlock_stack=1"
+if [ "$RTGNAV_SANITIZE" = thread ]; then
+  # Debian's libgomp is not instrumented: ThreadSanitizer does not see its barriers and
+  # reports every OpenMP loop's results read after the loop as a race (the planner's
+  # samples, the lidar's rays). One OpenMP thread: the loops run on the caller's thread.
+  export OMP_NUM_THREADS=1
+fi
 rm -rf "build_sanitize_$name"/*/Testing "build_sanitize_$name"/*/test_results
 set +e
 "${RTGNAV_COLCON[@]}" test --metas colcon.meta --parallel-workers 1 --build-base "build_sanitize_$name" \
   --install-base "install_sanitize_$name" --packages-select "${packages[@]}" \
-  --event-handlers console_cohesion+ --ctest-args --output-on-failure
+  --event-handlers console_cohesion+ --ctest-args --output-on-failure "${ctest_exclude[@]}"
 test_rc=$?
 "${RTGNAV_COLCON[@]}" test-result --test-result-base "build_sanitize_$name" | tee "log/test-result-sanitize-$name.txt"
 result_rc=${PIPESTATUS[0]}

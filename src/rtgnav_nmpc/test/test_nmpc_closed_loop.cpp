@@ -118,6 +118,7 @@ ClosedLoop run(nmpc::NmpcController& controller, const nmpc::TrackingReference& 
 nmpc::ControllerConfig generous_deadline() {
   nmpc::ControllerConfig config;
   config.deadline_s = 1.0;  // tests check behaviour, not timing (the benchmark does)
+  config.cold_deadline_s = 5.0;  // the first, cold solve: over 1 s under AddressSanitizer (a clean CI run)
   return config;
 }
 
