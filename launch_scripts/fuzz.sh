@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fuzzes rtgnav's readers of outside bytes with libFuzzer (issue 12): the CDR decoding of
-# every interface package's types, and the parameter, launch and scenario YAML readers.
+# every interface package's types, and the parameter, launch, scenario and power-books YAML readers.
 #
 #   launch_scripts/fuzz.sh [--seconds S] [TARGET ...]
 #
@@ -50,6 +50,7 @@ seed() {  # seed TARGET CORPUS_DIR
     fuzz_parameter_file) cp config/*.yaml "$2" ;;
     fuzz_launch_file) cp launch_scripts/*.launch.yaml "$2" ;;
     fuzz_scenario) cp config/scenarios/*.yaml "$2" ;;
+    fuzz_power_books) cp tests/fuzz/power_books_seed.yaml "$2" ;;
     *) echo "fuzz.sh: unknown target '$1'" >&2; return 2 ;;
   esac
 }

@@ -72,5 +72,6 @@ launch:
       plugin: rtgnav_power::PowerBudgetComponent
       name: power_budget
       param:
+      - {from: $(var config)/power_budget.yaml}
       - {name: power_config_file, value: $(var scenario)}
       - {name: use_sim_time, value: true}

@@ -15,6 +15,7 @@ find_package(nav_msgs REQUIRED)
 add_library(rtgnav_power SHARED
   src/battery.cpp
   src/motion_power.cpp
+  src/power_books.cpp
   src/power_budget.cpp
   src/power_config.cpp
   src/power_profile.cpp

@@ -1,5 +1,5 @@
 # libFuzzer targets (issue 12): every interface package's types as rtgnav registers them,
-# and the YAML readers (parameter files, launch files, scenarios). Not a colcon package:
+# and the YAML readers (parameter files, launch files, scenarios, power_budget's books). Not a colcon package:
 # launch_scripts/fuzz.sh configures this with clang++ against the normal install (sourced)
 # and runs the targets. The code under test is compiled here, instrumented for coverage,
 # AddressSanitizer and UBSan: the generated type sources (installed by each interface
@@ -72,6 +72,9 @@ add_executable(fuzz_scenario scenario_fuzz_target.cpp "${rtgnav_src}/rtgnav_tool
   "${rtgnav_src}/rtgnav_power/src/power_config.cpp")
 target_include_directories(fuzz_scenario PRIVATE "${rtgnav_src}/rtgnav_tools/src" ${rtgnav_core_includes})
 target_link_libraries(fuzz_scenario PRIVATE rtgnav_terrain::rtgnav_terrain rtgnav_power::rtgnav_power yaml-cpp)
-foreach(target fuzz_parameter_file fuzz_launch_file fuzz_scenario)
+add_executable(fuzz_power_books power_books_fuzz_target.cpp "${rtgnav_src}/rtgnav_power/src/power_books.cpp")
+target_include_directories(fuzz_power_books PRIVATE ${rtgnav_core_includes})
+target_link_libraries(fuzz_power_books PRIVATE rtgnav_power::rtgnav_power yaml-cpp)
+foreach(target fuzz_parameter_file fuzz_launch_file fuzz_scenario fuzz_power_books)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()

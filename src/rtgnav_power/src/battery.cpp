@@ -68,6 +68,17 @@ BatteryStep Battery::step(double net_power_w, double dt_s) {
   return result;
 }
 
+void Battery::restore(double energy_wh, double wasted_wh, double unmet_wh) {
+  require(energy_wh >= 0 && energy_wh <= config_.capacity_wh, "energy_wh (restored)", energy_wh,
+          "in [0, capacity_wh]");
+  require(wasted_wh >= 0 && std::isfinite(wasted_wh), "wasted_wh (restored)", wasted_wh, ">= 0");
+  require(unmet_wh >= 0 && std::isfinite(unmet_wh), "unmet_wh (restored)", unmet_wh, ">= 0");
+  energy_wh_ = energy_wh;
+  compensation_wh_ = 0.0;
+  wasted_wh_ = wasted_wh;
+  unmet_wh_ = unmet_wh;
+}
+
 double Battery::discharge_allowance_w() const {
   return soc() > config_.reserve ? config_.max_discharge_w : 0.0;
 }

@@ -20,34 +20,35 @@ PowerBudgetEvents PowerBudget::add_sample(double time_s, double consumed_w, doub
                                 " must be finite");
   }
   PowerBudgetEvents events;
-  if (last_time_s_) {
-    const double dt = time_s - *last_time_s_;
+  if (sampled_) {
+    const double dt = time_s - books_.time_s;
     if (dt <= 0) return events;  // out of order or repeated: the books already hold that instant
     // The previous sample held over the interval.
-    battery_.step(last_available_w_ - last_consumed_w_, dt);
-    energy_consumed_wh_ += last_consumed_w_ * dt / 3600.0;
-    energy_available_wh_ += last_available_w_ * dt / 3600.0;
-    if (over_limit_) time_over_limit_s_ += dt;
+    battery_.step(books_.last_available_w - books_.last_consumed_w, dt);
+    books_.energy_consumed_wh += books_.last_consumed_w * dt / 3600.0;
+    books_.energy_available_wh += books_.last_available_w * dt / 3600.0;
+    if (books_.over_limit) books_.time_over_limit_s += dt;
   }
-  last_time_s_ = time_s;
-  last_consumed_w_ = consumed_w;
-  last_available_w_ = available_w;
-  peak_consumed_w_ = std::max(peak_consumed_w_, consumed_w);
+  sampled_ = true;
+  books_.time_s = time_s;
+  books_.last_consumed_w = consumed_w;
+  books_.last_available_w = available_w;
+  books_.peak_consumed_w = std::max(books_.peak_consumed_w, consumed_w);
 
   const bool over = consumed_w > available_w + battery_.discharge_allowance_w();
-  if (over && !over_limit_) {
-    ++violation_count_;
+  if (over && !books_.over_limit) {
+    ++books_.violation_count;
     events.over_limit_started = true;
   }
-  events.over_limit_ended = over_limit_ && !over;
-  over_limit_ = over;
+  events.over_limit_ended = books_.over_limit && !over;
+  books_.over_limit = over;
 
   const double soc = battery_.soc(), reserve = config_.battery.reserve;
-  if (!warned_reserve_ && soc <= reserve + options_.reserve_warning_margin) {
-    warned_reserve_ = events.reserve_approached = true;
+  if (!books_.warned_reserve && soc <= reserve + options_.reserve_warning_margin) {
+    books_.warned_reserve = events.reserve_approached = true;
   }
-  if (warned_reserve_ && soc > reserve + options_.reserve_warning_margin + options_.resume_margin) {
-    warned_reserve_ = false;  // a new episode may warn again
+  if (books_.warned_reserve && soc > reserve + options_.reserve_warning_margin + options_.resume_margin) {
+    books_.warned_reserve = false;  // a new episode may warn again
   }
   // Hold while the rover can still stop above the reserve: the rest of the trajectory's
   // draw is not known here, the present one is. At or below the reserve it is 0 s away.
@@ -55,12 +56,12 @@ PowerBudgetEvents PowerBudget::add_sample(double time_s, double consumed_w, doub
   const double above_reserve_wh = battery_.energy_wh() - reserve * config_.battery.capacity_wh;
   const double seconds_to_reserve =
       above_reserve_wh <= 0 ? 0.0 : net_discharge_w > 0 ? above_reserve_wh * 3600.0 / net_discharge_w : INFINITY;
-  if (!hold_ && seconds_to_reserve <= options_.hold_lead_s) {
-    hold_ = events.hold_started = true;
+  if (!books_.hold_requested && seconds_to_reserve <= options_.hold_lead_s) {
+    books_.hold_requested = events.hold_started = true;
     events.seconds_to_reserve = seconds_to_reserve;
   }
-  if (hold_ && soc >= reserve + options_.resume_margin && seconds_to_reserve > options_.hold_lead_s) {
-    hold_ = false;
+  if (books_.hold_requested && soc >= reserve + options_.resume_margin && seconds_to_reserve > options_.hold_lead_s) {
+    books_.hold_requested = false;
     events.hold_released = true;
   }
   return events;
@@ -84,25 +85,40 @@ std::optional<double> PowerBudget::planned_consumed_at(double time_s) const {
 
 PowerBudgetStatus PowerBudget::status(double now_s) const {
   PowerBudgetStatus s;
-  s.stale = !last_time_s_ || now_s - *last_time_s_ > options_.sample_timeout_s;
+  s.stale = !sampled_ || now_s - books_.time_s > options_.sample_timeout_s;
   // Without fresh samples the nominal cap of the configuration stands in.
-  s.available_w = s.stale ? config_.nominal_limit_w() : last_available_w_;
+  s.available_w = s.stale ? config_.nominal_limit_w() : books_.last_available_w;
   s.limit_w = s.available_w + battery_.discharge_allowance_w();
-  s.consumed_w = last_consumed_w_;
+  s.consumed_w = books_.last_consumed_w;
   s.margin_w = s.limit_w - s.consumed_w;
   s.base_w = config_.rover.base_load.total_w();
   s.motion_budget_w = s.limit_w - s.base_w;
-  s.peak_consumed_w = peak_consumed_w_;
+  s.peak_consumed_w = books_.peak_consumed_w;
   s.planned_consumed_w = planned_consumed_at(now_s);
   s.battery_soc = battery_.soc();
   s.battery_energy_wh = battery_.energy_wh();
-  s.energy_consumed_wh = energy_consumed_wh_;
-  s.energy_available_wh = energy_available_wh_;
-  s.time_over_limit_s = time_over_limit_s_;
-  s.violation_count = violation_count_;
-  s.over_limit = over_limit_ && !s.stale;
-  s.hold_requested = hold_;
+  s.energy_consumed_wh = books_.energy_consumed_wh;
+  s.energy_available_wh = books_.energy_available_wh;
+  s.time_over_limit_s = books_.time_over_limit_s;
+  s.violation_count = books_.violation_count;
+  s.over_limit = books_.over_limit && !s.stale;
+  s.hold_requested = books_.hold_requested;
   return s;
+}
+
+std::optional<PowerBooks> PowerBudget::books() const {
+  if (!sampled_) return std::nullopt;
+  PowerBooks books = books_;
+  books.battery_energy_wh = battery_.energy_wh();
+  books.battery_wasted_wh = battery_.total_wasted_wh();
+  books.battery_unmet_wh = battery_.total_unmet_wh();
+  return books;
+}
+
+void PowerBudget::restore(const PowerBooks& books) {
+  battery_.restore(books.battery_energy_wh, books.battery_wasted_wh, books.battery_unmet_wh);
+  books_ = books;
+  sampled_ = true;
 }
 
 }  // namespace rtgnav::power

@@ -1,9 +1,13 @@
 // power_budget: keeps the rover's power books while it drives (rtgnav::power::PowerBudget
 // does the work). Subscribes /power/measured, /odom, /trajectory; publishes /power/status
-// at rate_hz and /power/forecast (available power over the coming horizon).
+// at rate_hz and /power/forecast (available power over the coming horizon). With
+// books_file set, the books are written there every books_save_period_s and on exit, and
+// read back on start: a respawned power_budget goes on from the battery it left.
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "nav_msgs/msg/odometry.hpp"
 #include "rtgnav_core/component.hpp"
@@ -51,6 +55,18 @@ class PowerBudgetComponent : public rtgnav::Node {
                                        trajectory.power_sample_period_s(), trajectory.planned_power_w());
         });
     timer_ = create_timer(rtgnav::Duration::from_seconds(1.0 / rate_hz), [this] { publish(); });
+
+    books_file_ = declare_parameter<std::string>("books_file", "");
+    const double save_period_s = declare_parameter<double>("books_save_period_s", 1.0, positive("books_save_period_s"));
+    books_max_gap_s_ = declare_parameter<double>("books_max_gap_s", 60.0, positive("books_max_gap_s"));
+    if (!books_file_.empty()) {
+      read_books();
+      books_timer_ = create_timer(rtgnav::Duration::from_seconds(save_period_s), [this] { save_books(); });
+    }
+  }
+
+  ~PowerBudgetComponent() override {
+    if (!books_file_.empty()) save_books();
   }
 
  private:
@@ -63,8 +79,57 @@ class PowerBudgetComponent : public rtgnav::Node {
 
   double mission_time_s() const { return (now() - start_time_).seconds(); }
 
+  // The books a power_budget before this one left, to go on from at the first sample.
+  void read_books() {
+    std::error_code ignored;
+    if (!std::filesystem::exists(books_file_, ignored)) return;
+    try {
+      saved_books_ = rtgnav::power::load_power_books(books_file_);
+    } catch (const rtgnav::power::BooksError& error) {
+      // Kept for a look, not written over; the books start from the configuration.
+      const std::string aside = books_file_ + ".unreadable";
+      std::filesystem::rename(books_file_, aside, ignored);
+      RTGNAV_ERROR(get_logger(), "%s: moved to %s; the books start from soc0 %.1f %%", error.what(), aside.c_str(),
+                   100 * config_.battery.soc0);
+    }
+  }
+
+  // At the first sample: the saved books if they end shortly before it (a respawn), not if
+  // they are from another run (simulated time started again) or too old to bridge.
+  void resume_books_before(double first_sample_s) {
+    const rtgnav::power::PowerBooks books = *saved_books_;
+    saved_books_.reset();
+    const double gap_s = first_sample_s - books.time_s;
+    if (gap_s < 0 || gap_s > books_max_gap_s_) {
+      RTGNAV_WARN(get_logger(), "the books in %s end at t = %.2f s, the first sample is at t = %.2f s: not this "
+                  "run's books (more than books_max_gap_s = %.0f s apart, or later); starting from soc0 %.1f %%",
+                  books_file_.c_str(), books.time_s, first_sample_s, books_max_gap_s_, 100 * config_.battery.soc0);
+      return;
+    }
+    try {
+      budget_->restore(books);
+    } catch (const std::invalid_argument& error) {
+      RTGNAV_ERROR(get_logger(), "%s: %s; starting from soc0", books_file_.c_str(), error.what());
+      return;
+    }
+    RTGNAV_INFO(get_logger(), "resumed the books of %s: battery at %.1f %% at t = %.2f s, %.2f s before this sample",
+                books_file_.c_str(), 100 * budget_->battery().soc(), books.time_s, gap_s);
+  }
+
+  void save_books() {
+    const auto books = budget_->books();
+    if (!books) return;
+    try {
+      rtgnav::power::save_power_books(books_file_, *books);
+    } catch (const rtgnav::power::BooksError& error) {
+      if (!warned_books_) RTGNAV_ERROR(get_logger(), "%s", error.what());
+      warned_books_ = true;
+    }
+  }
+
   void on_sample(const rtgnav_msgs::msg::PowerSample& sample) {
     const double t = rtgnav::Time(sample.header().stamp()).seconds();
+    if (saved_books_) resume_books_before(t);
     rtgnav::power::PowerBudgetEvents events;
     try {
       events = budget_->add_sample(t, sample.consumed_w(), sample.available_w());
@@ -162,6 +227,11 @@ class PowerBudgetComponent : public rtgnav::Node {
   rtgnav::Time start_time_;
   Eigen::Vector3d panel_normal_ = Eigen::Vector3d::UnitZ();
   bool reported_stale_ = false;
+  std::string books_file_;
+  double books_max_gap_s_ = 60.0;
+  std::optional<rtgnav::power::PowerBooks> saved_books_;  // read at start, until the first sample
+  bool warned_books_ = false;
+  std::shared_ptr<rtgnav::Timer> books_timer_;
   std::shared_ptr<rtgnav::Publisher<rtgnav_msgs::msg::PowerStatus>> status_publisher_;
   std::shared_ptr<rtgnav::Publisher<rtgnav_msgs::msg::PowerForecast>> forecast_publisher_;
   std::shared_ptr<rtgnav::Subscription<rtgnav_msgs::msg::PowerSample>> sample_subscription_;

@@ -38,6 +38,9 @@ class Battery {
   const BatteryConfig& config() const { return config_; }
   double total_wasted_wh() const { return wasted_wh_; }
   double total_unmet_wh() const { return unmet_wh_; }
+  // Back to books kept before (a restart): throws std::invalid_argument unless the energy is
+  // within [0, capacity] and the totals are >= 0.
+  void restore(double energy_wh, double wasted_wh, double unmet_wh);
 
  private:
   void add_energy(double delta_wh);

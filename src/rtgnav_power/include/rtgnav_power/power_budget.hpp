@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "rtgnav_power/battery.hpp"
+#include "rtgnav_power/power_books.hpp"
 #include "rtgnav_power/power_config.hpp"
 
 namespace rtgnav::power {
@@ -56,19 +57,20 @@ class PowerBudget {
   std::optional<double> planned_consumed_at(double time_s) const;
 
   PowerBudgetStatus status(double now_s) const;
+  // The books as of the last sample (none before the first), and back to them: the next
+  // sample then integrates from books.time_s as if no restart came between.
+  std::optional<PowerBooks> books() const;
+  void restore(const PowerBooks& books);
   const Battery& battery() const { return battery_; }
 
  private:
   PowerConfig config_;
   PowerBudgetOptions options_;
   Battery battery_;
-  std::optional<double> last_time_s_;
-  double last_consumed_w_ = 0, last_available_w_ = 0;
-  double peak_consumed_w_ = 0;
-  double energy_consumed_wh_ = 0, energy_available_wh_ = 0;
-  double time_over_limit_s_ = 0;
-  unsigned violation_count_ = 0;
-  bool over_limit_ = false, hold_ = false, warned_reserve_ = false;
+  // Everything the budget has counted (its battery fields are battery_'s, filled in by
+  // books()); as of the last sample once sampled_.
+  PowerBooks books_;
+  bool sampled_ = false;
   double plan_start_s_ = 0, plan_period_s_ = 0;
   std::vector<double> planned_w_;
 };
