@@ -165,8 +165,12 @@ class TerrainPerceptionComponent : public Node {
     last_warning_ = warning;
   }
 
-  // At the rate whether or not the map changed: subscribers see the component alive.
+  // At the rate whether or not the map changed: subscribers see the component alive. Not
+  // before it holds anything (a prior or a scan): a map of unknown cells tells a planner
+  // nothing and would replace the last map it had (a respawned perception's did, and the
+  // planner then evaluated its trajectory on NaN heights).
   void publish() {
+    if (perception_->map_version() == 0) return;
     published_version_ = perception_->map_version();
     const auto& map = perception_->map();
     const auto stamp = now().to_msg();

@@ -119,7 +119,13 @@ TEST(TerrainPerceptionComponent, SurvivesBadCloudsAndKeepsPublishing) {
   fixture.publish("/points", scan.cloud, rtgnav::SensorDataQoS());  // stamped 0 s: older than the history
   fixture.advance(1s);
   EXPECT_EQ(fixture.received_by_component("/points"), 2u);
-  EXPECT_EQ(map.last()->map_version(), 0u) << "nothing was inserted";
+  EXPECT_EQ(map.count(), 0u) << "nothing was inserted: no map of unknown cells to replace a subscriber's last one";
+  // A good scan after the bad ones, stamped within the pose history: mapped, and published at 2 Hz.
+  sensor_msgs::msg::PointCloud2 good = scan.cloud;
+  good.header().stamp((rtgnav::Time(0) + rtgnav::Duration::from_seconds(2.5)).to_msg());
+  fixture.publish("/points", good, rtgnav::SensorDataQoS());
+  ASSERT_TRUE(map.wait_for(1, 1s));
+  EXPECT_EQ(map.last()->map_version(), 1u);
   const size_t before = map.count();
   fixture.advance(2s);
   EXPECT_GE(map.count(), before + 3) << "still publishing at 2 Hz";

@@ -11,6 +11,7 @@
 // quaternion is refused (a failed status with the reason); the goal before it stands.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <optional>
 
@@ -70,6 +71,7 @@ class PlannerComponent : public Node {
     // Plans keep this far under the cap: the perceived map's slopes are not the ground's.
     config_.optimizer.cap_headroom_w = declare_parameter<double>("power_headroom_w", 1.0);
     power_status_ = SilenceWatch(declare_parameter<double>("power_status_timeout_s", 1.0));
+    map_watch_ = SilenceWatch(declare_parameter<double>("map_stale_after_s", 3.0));
     if (!(config_.optimizer.cap_headroom_w >= 0)) {
       throw std::invalid_argument("planner: parameter 'power_headroom_w' must be >= 0 W");
     }
@@ -84,13 +86,16 @@ class PlannerComponent : public Node {
             auto grid = std::make_shared<const terrain::TerrainGrid>(terrain::grid_from_message(*map));
             map_clearance_ = std::make_shared<const terrain::TerrainGrid>(planner::clearance_map(*grid));
             map_ = std::move(grid);
+            map_watch_.heard(now());
+            if (warned_map_stale_) RTGNAV_INFO(get_logger(), "/terrain/map is back: planning on fresh maps again");
+            warned_map_stale_ = false;
           } catch (const std::exception& error) {  // the last good map stays
             publish_status(Status::STATE_FAILED, std::string("bad terrain map: ") + error.what());
             return;
           }
           if (pending_goal_ || failed_goal_) {  // a goal that failed on the last map may not on this one
             plan();
-          } else if (active_ && may_replan() && (corridor_blocked() || over_the_cap())) {
+          } else if (active_ && may_replan() && trajectory_needs_replan_on_new_map()) {
             plan();
           }
         });
@@ -129,6 +134,11 @@ class PlannerComponent : public Node {
           failed_goal_ = false;
           plan();
         });
+    // Says when a source goes quiet even while nothing is planned (the rover on its way).
+    watch_timer_ = create_timer(Duration::from_seconds(1.0), [this] {
+      warn_when_map_stale();
+      warn_when_power_status_stopped();
+    });
   }
 
  private:
@@ -147,7 +157,9 @@ class PlannerComponent : public Node {
       status.lower_bound_s(plan->lower_bound_s);
     }
     status_publisher_->publish(status);
-    if (state == Status::STATE_FAILED) RTGNAV_WARN(get_logger(), "no plan: %s", reason.c_str());
+    // A failed goal is tried again on every map (several a second): the same reason is said once.
+    if (state == Status::STATE_FAILED && reason != last_failure_) RTGNAV_WARN(get_logger(), "no plan: %s", reason.c_str());
+    last_failure_ = state == Status::STATE_FAILED ? reason : "";
   }
 
   // Replans for tracking or map changes at most every replan_min_interval_s (each takes
@@ -170,6 +182,18 @@ class PlannerComponent : public Node {
     const Time stamp(odom_->header().stamp()), current = now();
     const double age_s = (current - stamp).seconds();
     return age_s >= 0 && age_s <= 1.0 ? stamp : current;
+  }
+
+  // The active trajectory checked on a new map. A map on which it cannot be evaluated (NaN
+  // heights under it: cells no prior and no scan covered) is a reason to plan again, not to
+  // stop the component (an exception out of a callback ends the process).
+  bool trajectory_needs_replan_on_new_map() {
+    try {
+      return corridor_blocked() || over_the_cap();
+    } catch (const std::exception& error) {
+      RTGNAV_WARN(get_logger(), "replanning: the trajectory cannot be checked on the new map: %s", error.what());
+      return true;
+    }
   }
 
   // Does the new map put an obstacle within half the rover's width of what is left to drive?
@@ -268,6 +292,7 @@ class PlannerComponent : public Node {
       power::PowerConfig power_now = power_;
       if (battery_soc_) power_now.battery.soc0 = std::clamp(*battery_soc_, 0.0, 1.0);
       warn_when_power_status_stopped();
+      warn_when_map_stale();
       const Time asked = now();
       const planner::Plan plan = planner::plan_trajectory(grid, mapper, power_now, request, mode_, config_,
                                                           clearance.get());
@@ -277,7 +302,7 @@ class PlannerComponent : public Node {
       active_start_ = start_time;
       planned_clearance_ = clearance;
       failed_goal_ = false;
-      publish_status(Status::STATE_PLANNED, "", &plan);
+      publish_status(Status::STATE_PLANNED, map_stale_reason(), &plan);
       RTGNAV_INFO(get_logger(), "planned %.1f m in %.0f ms: %.1f s, peak %.1f W of %.1f W", plan.length_m,
                   plan.planning_time_ms, plan.duration_s, plan.planned_peak_w, plan.power_limit_w);
     } catch (const std::exception& error) {
@@ -345,8 +370,25 @@ class PlannerComponent : public Node {
     warned_power_status_stopped_ = stopped;
   }
 
+  // perception gone quiet (killed, or its link cut): the plans go on on the last map, and say so.
+  std::string map_stale_reason() const {
+    if (!map_watch_.silent(now())) return "";
+    char reason[96];
+    std::snprintf(reason, sizeof reason, "on a stale map: no /terrain/map for %.1f s", map_watch_.silent_for_s(now()));
+    return reason;
+  }
+
+  void warn_when_map_stale() {
+    if (warned_map_stale_ || !map_ || !map_watch_.silent(now())) return;
+    warned_map_stale_ = true;
+    RTGNAV_WARN(get_logger(), "no /terrain/map for %.1f s (perception down?): planning on the last map",
+                map_watch_.silent_for_s(now()));
+  }
+
   power::PowerConfig power_;
-  SilenceWatch power_status_;
+  SilenceWatch power_status_, map_watch_;
+  bool warned_map_stale_ = false;
+  std::string last_failure_;  // the reason of the last status, when it was a failure
   bool warned_power_status_stopped_ = false;
   std::optional<double> battery_soc_;  // from /power/status, once it came
   planner::PlannerMode mode_ = planner::PlannerMode::Energy;
@@ -373,6 +415,7 @@ class PlannerComponent : public Node {
   std::shared_ptr<Subscription<nav_msgs::msg::Odometry>> odom_subscription_;
   std::shared_ptr<Subscription<geometry_msgs::msg::PoseStamped>> goal_subscription_;
   std::shared_ptr<Subscription<rtgnav_msgs::msg::PowerStatus>> power_subscription_;
+  std::shared_ptr<Timer> watch_timer_;
 };
 
 }  // namespace rtgnav_planner

@@ -138,6 +138,14 @@ TEST(PlannerComponent, AGoalInAnObstacleIsAFailureWithItsReasonAndIsRetriedOnThe
   }, 2s));
   EXPECT_NE(status.last()->reason().find("is in an obstacle"), std::string::npos) << status.last()->reason();
   EXPECT_EQ(trajectory.count(), 0u) << "never an empty or stale trajectory";
+  // The same map again: tried again and failed again, the status published, the warning not.
+  const size_t failures = status.count();
+  testing::internal::CaptureStderr();
+  fixture.publish("/terrain/map", flat_map(), rtgnav::TransientLocalQoS(1));
+  ASSERT_TRUE(status.wait_for(failures + 1, 2s));
+  const std::string log = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(status.last()->state(), rtgnav_msgs::msg::PlannerStatus_Constants::STATE_FAILED);
+  EXPECT_EQ(log.find("no plan:"), std::string::npos) << "said once, at the first failure: " << log;
   // A new map without the obstacle: the failed goal is planned again, without a new goal.
   fixture.publish("/terrain/map", open_map(), rtgnav::TransientLocalQoS(1));
   ASSERT_TRUE(trajectory.wait_for(1, 5s)) << status.last()->reason();
@@ -264,15 +272,17 @@ TEST(PlannerComponent, TheEnergyBudgetStartsFromTheBatteryPowerBudgetReports) {
   ASSERT_TRUE(trajectory.wait_for(2, 2s));
   EXPECT_EQ(waits(*trajectory.last()), 1) << "at 21 %: it waits to recharge first";
 
-  // power_budget gone quiet (issue 12): the next plan says what it is made on (this one,
-  // from the moving rover on that low battery, is refused: no stop before the reserve).
-  fixture.advance(1500ms);
+  // power_budget gone quiet (issue 12): the planner says what it plans on, on its 1 s
+  // watch or at the next plan, whichever comes first (this plan, from the moving rover on
+  // that low battery, is refused: no stop before the reserve), and says it once.
   testing::internal::CaptureStderr();
+  fixture.advance(1500ms);
   fixture.publish("/goal_pose", goal(16, 4), rtgnav::TransientLocalQoS(1));
-  fixture.advance(300ms);
+  fixture.advance(2s);
   const std::string log = testing::internal::GetCapturedStderr();
-  EXPECT_NE(log.find("no /power/status for 1.6 s: planning on the configured nominal cap 210.0 W and the last "
-                     "reported charge 21.0 %"), std::string::npos) << log;
+  const std::string warning = "planning on the configured nominal cap 210.0 W and the last reported charge 21.0 %";
+  EXPECT_NE(log.find(warning), std::string::npos) << log;
+  EXPECT_EQ(log.find(warning), log.rfind(warning)) << "once per silence: " << log;
   std::remove(config_path.c_str());
 }
 
@@ -292,6 +302,51 @@ TEST(PlannerComponent, AReplanFromOdometryStartsAtTheOdometrysStamp) {
   EXPECT_NEAR(seconds(replanned.start_time()), seconds(measured.to_msg()), 1e-6);
   EXPECT_NEAR(replanned.coefficients_x()[0], 6.0, 1e-6) << "from the rover";
   EXPECT_NEAR(replanned.coefficients_y()[0], 6.5, 1e-6);
+}
+
+// perception gone quiet (issue 12): the planner plans on the last map it has, warns once
+// after map_stale_after_s (3 s) and says so in the status of each plan, until a map comes.
+TEST(PlannerComponent, PlansOnTheLastMapWhenMapsStopAndSaysItIsStale) {
+  PlannedOnOpenGround planned;
+  auto& [fixture, trajectory, status, open] = planned;
+  ASSERT_TRUE(trajectory.wait_for(1, 2s));
+  EXPECT_EQ(status.last()->reason(), "") << "a fresh map";
+  testing::internal::CaptureStderr();
+  fixture.advance(4s);
+  fixture.publish("/goal_pose", goal(16, 6), rtgnav::TransientLocalQoS(1));
+  ASSERT_TRUE(trajectory.wait_for(2, 2s)) << "planned on the last map";
+  const std::string log = testing::internal::GetCapturedStderr();
+  EXPECT_NE(log.find("no /terrain/map for"), std::string::npos) << log;
+  EXPECT_NE(log.find("(perception down?): planning on the last map"), std::string::npos) << log;
+  EXPECT_EQ(status.last()->state(), rtgnav_msgs::msg::PlannerStatus_Constants::STATE_PLANNED);
+  EXPECT_EQ(status.last()->reason().rfind("on a stale map: no /terrain/map for 4.", 0), 0u) << status.last()->reason();
+
+  fixture.publish("/terrain/map", open, rtgnav::TransientLocalQoS(1));
+  fixture.advance(100ms);
+  fixture.publish("/goal_pose", goal(16, 4), rtgnav::TransientLocalQoS(1));
+  ASSERT_TRUE(trajectory.wait_for(3, 2s));
+  EXPECT_EQ(status.last()->reason(), "") << "the map is fresh again";
+}
+
+// A new map with unknown (NaN) heights under the trajectory: the check of the trajectory on
+// it fails, which is a reason to replan, not to end the component (a respawned perception's
+// first map did that to the planner: an exception out of its callback, issue 12).
+TEST(PlannerComponent, AMapWithUnknownHeightsUnderTheTrajectoryIsAReplanNotACrash) {
+  PlannedOnOpenGround planned;
+  auto& [fixture, trajectory, status, open] = planned;
+  ASSERT_TRUE(trajectory.wait_for(1, 2s));
+  fixture.advance(1100ms);  // past replan_min_interval_s
+  auto unknown = open;
+  for (size_t row = 15; row <= 25; ++row) {  // y = 3..5 m, across the route along y = 4
+    for (size_t col = 40; col <= 60; ++col) unknown.layers()[0].data()[row * 100 + col] = std::nanf("");
+  }
+  const size_t statuses = status.count();
+  testing::internal::CaptureStderr();
+  fixture.publish("/terrain/map", unknown, rtgnav::TransientLocalQoS(1));
+  EXPECT_NO_THROW(fixture.advance(200ms));
+  const std::string log = testing::internal::GetCapturedStderr();
+  EXPECT_NE(log.find("replanning: the trajectory cannot be checked on the new map"), std::string::npos) << log;
+  EXPECT_GT(status.count(), statuses) << "the replan said how it went";
 }
 
 }  // namespace
