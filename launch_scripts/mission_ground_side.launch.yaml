@@ -13,6 +13,7 @@ launch:
         description: "true: DDS Security (Enforce), each process in its enclave of config/security/policy.xml"}
 - arg: {name: keystore, default: "$(dirname)/../keystore",
         description: "the SROS2 keystore: rtgnav security generate_artifacts -k DIR -p config/security/policy.xml"}
+- arg: {name: respawn_delay, default: "1.0", description: "seconds before a component that died is started again"}
 - let: {name: config, value: "$(dirname)/../config"}
 - set_env: {name: ROS_SECURITY_ENABLE, value: $(var secure)}
 - set_env: {name: ROS_SECURITY_STRATEGY, value: Enforce}
@@ -28,6 +29,7 @@ launch:
     # other processes (the 20 Hz controller) need.
     env: [{name: OMP_WAIT_POLICY, value: passive}]
     respawn: true
+    respawn_delay: $(var respawn_delay)
     param:
     - {from: $(var config)/planner.yaml}
     - {name: power_config_file, value: $(var scenario)}
@@ -39,6 +41,7 @@ launch:
     name: nmpc_tracker
     ros_args: "--enclave /rtgnav/nmpc_tracker"
     respawn: true
+    respawn_delay: $(var respawn_delay)
     param:
     - {from: $(var config)/nmpc.yaml}
     - {name: power_config_file, value: $(var scenario)}

@@ -13,6 +13,9 @@ launch:
         description: "true: DDS Security (Enforce), each process in its enclave of config/security/policy.xml"}
 - arg: {name: keystore, default: "$(dirname)/../keystore",
         description: "the SROS2 keystore: rtgnav security generate_artifacts -k DIR -p config/security/policy.xml"}
+- arg: {name: power_books, default: "",
+        description: "a file for power_budget's books: a respawned power_budget goes on from them (empty: it starts from soc0)"}
+- arg: {name: respawn_delay, default: "1.0", description: "seconds before a component that died is started again"}
 - let: {name: config, value: "$(dirname)/../config"}
 - set_env: {name: ROS_SECURITY_ENABLE, value: $(var secure)}
 - set_env: {name: ROS_SECURITY_STRATEGY, value: Enforce}
@@ -40,6 +43,7 @@ launch:
     # Below the simulator and the controller: a plan or a scan may wait, a control step not.
     launch-prefix: nice -n 10
     respawn: true
+    respawn_delay: $(var respawn_delay)
     param:
     - {from: $(var config)/perception.yaml}
     - {name: map.size_m, value: $(var map_size)}
@@ -51,6 +55,9 @@ launch:
     name: power_budget
     ros_args: "--enclave /rtgnav/power_budget"
     respawn: true
+    respawn_delay: $(var respawn_delay)
     param:
+    - {from: $(var config)/power_budget.yaml}
     - {name: power_config_file, value: $(var scenario)}
+    - {name: books_file, value: $(var power_books)}
     - {name: use_sim_time, value: true}

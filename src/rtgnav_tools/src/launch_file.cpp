@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
@@ -14,6 +15,13 @@
 
 namespace rtgnav_tools {
 namespace {
+
+// A parameter as a ROS argument rule, name:=value with the value read as YAML: an empty
+// value (an arg defaulting to "") is written as YAML's empty string, since `name:=` alone
+// is no rule (rcl refuses it too).
+std::string parameter_rule(const std::string& name, const std::string& value) {
+  return name + ":=" + (value.empty() ? "''" : value);
+}
 
 namespace fs = std::filesystem;
 
@@ -263,7 +271,14 @@ class LaunchFileReader {
 
   void read_process_attributes(const YAML::Node& body, const Scope& scope, ProcessDescription& process) const {
     if (body["respawn"]) process.respawn = boolean(body["respawn"], scope);
-    if (body["respawn_delay"]) process.respawn_delay_s = std::stod(text(body["respawn_delay"], scope));
+    if (body["respawn_delay"]) {
+      const std::string delay = text(body["respawn_delay"], scope);
+      char* end = nullptr;
+      process.respawn_delay_s = std::strtod(delay.c_str(), &end);
+      if (delay.empty() || *end != '\0' || !(process.respawn_delay_s >= 0) || !std::isfinite(process.respawn_delay_s)) {
+        fail(body["respawn_delay"], "respawn_delay: must be seconds >= 0, not '" + delay + "'");
+      }
+    }
     if (body["on_exit"]) {
       const std::string on_exit = text(body["on_exit"], scope);
       if (on_exit != "shutdown") fail(body["on_exit"], "on_exit: only 'shutdown' is known, not '" + on_exit + "'");
@@ -339,7 +354,7 @@ class LaunchFileReader {
     if (!name.empty()) args.insert(args.end(), {"-r", "__node:=" + name});
     if (node_namespace != "/") args.insert(args.end(), {"-r", "__ns:=" + node_namespace});
     for (const auto& file : files) args.insert(args.end(), {"--params-file", file});
-    for (const auto& [key, value] : parameters) args.insert(args.end(), {"-p", key + ":=" + value});
+    for (const auto& [key, value] : parameters) args.insert(args.end(), {"-p", parameter_rule(key, value)});
     for (const auto& [from, to] : read_remaps(body, scope)) args.insert(args.end(), {"-r", from + ":=" + to});
     apply_launch_prefix(body, scope, process);
     out_.processes.push_back(std::move(process));
@@ -425,7 +440,7 @@ std::string components_manifest(const std::vector<ComposableNodeDescription>& co
     out << YAML::Key << "remap" << YAML::Value << YAML::BeginSeq;
     for (const auto& [from, to] : component.remaps) out << (from + ":=" + to);
     out << YAML::EndSeq << YAML::Key << "param" << YAML::Value << YAML::BeginSeq;
-    for (const auto& [name, value] : component.parameters) out << (name + ":=" + value);
+    for (const auto& [name, value] : component.parameters) out << parameter_rule(name, value);
     out << YAML::EndSeq << YAML::Key << "params_file" << YAML::Value << YAML::BeginSeq;
     for (const auto& file : component.parameter_files) out << file;
     out << YAML::EndSeq << YAML::Key << "use_intra_process_comms" << YAML::Value << component.use_intra_process_comms;

@@ -136,6 +136,18 @@ TEST_F(LaunchFileTest, IncludesPassArgumentsAndContainersCarryTheirComponents) {
   EXPECT_NE(manifest.find("use_intra_process_comms: false"), std::string::npos) << manifest;
 }
 
+// An arg that defaults to "" (power_books in mission_rover_side) reaches the process as
+// YAML's empty string: `-p name:=` alone is no ROS argument, and the node refused to start.
+TEST_F(LaunchFileTest, AnEmptyParameterValueIsPassedAsAnEmptyString) {
+  const std::string file = write("empty.launch.yaml", R"yaml(launch:
+- arg: {name: books, default: ""}
+- node: {pkg: rtgnav_core, exec: talker, param: [{name: books_file, value: $(var books)}]}
+)yaml");
+  const LaunchDescription launch = load_launch_file(file, {});
+  ASSERT_EQ(launch.processes.size(), 1u);
+  EXPECT_EQ(joined(launch.processes[0].arguments), "--ros-args -p books_file:=''");
+}
+
 TEST_F(LaunchFileTest, CommandLineArgumentsReachIncludedFilesAndMustBeDeclared) {
   write("side.launch.yaml", R"yaml(launch:
 - arg: {name: rate, default: "1.0"}
@@ -174,6 +186,10 @@ TEST_F(LaunchFileTest, ErrorsNameTheFileLineAndWhatIsWrong) {
       {"launch:\n- node: {pkg: rtgnav_core, exec: $(var nothing)}\n", "bad.launch.yaml:2: $(var nothing): no arg or let named 'nothing'"},
       {"launch:\n- node: {pkg: rtgnav_core, exec: $(eval 1+1)}\n", "bad.launch.yaml:2: unknown substitution '$(eval ...)'"},
       {"launch:\n- node: {pkg: rtgnav_core, exec: talker, respawn: sometimes}\n", "bad.launch.yaml:2: 'sometimes' is not true or false"},
+      {"launch:\n- node: {pkg: rtgnav_core, exec: talker, respawn_delay: soon}\n",
+       "bad.launch.yaml:2: respawn_delay: must be seconds >= 0, not 'soon'"},
+      {"launch:\n- node: {pkg: rtgnav_core, exec: talker, respawn_delay: -1}\n",
+       "bad.launch.yaml:2: respawn_delay: must be seconds >= 0, not '-1'"},
       {"launch:\n- node: {exec: talker}\n", "bad.launch.yaml:2: 'node' needs 'pkg'"},
       {"launch:\n- include: {file: missing.launch.yaml}\n", "missing.launch.yaml: no such launch file"},
       {"nodes: []\n", "bad.launch.yaml:1: a launch file is one key, 'launch:'"},
