@@ -22,6 +22,7 @@ find_package(LibXml2 REQUIRED)
 
 # The subcommands as a static library: the executable and the tests link the same code.
 add_library(rtgnav_tools_commands STATIC src/bench_perception.cpp src/bench_planner.cpp src/bench_nmpc.cpp
+  src/bench_endurance.cpp
   src/plan_command.cpp src/planner_map.cpp src/scenario_world.cpp src/mission_command.cpp src/mission_runner.cpp src/mission_recorder.cpp
   src/mission_evaluator.cpp src/report_command.cpp src/graph_session.cpp src/topic_command.cpp src/node_command.cpp
   src/launch_file.cpp src/process_supervisor.cpp src/launch_command.cpp
@@ -61,6 +62,13 @@ if(BUILD_TESTING)
   add_test(NAME rtgnav_bench_nmpc_json COMMAND rtgnav bench nmpc --json)
   set_tests_properties(rtgnav_bench_nmpc_json PROPERTIES
     PASS_REGULAR_EXPRESSION "\"np20_median_ms\": [0-9.]+.*\"np40_p99_ms\": [0-9.]+" TIMEOUT 300)
+  # Two minutes of simulated driving back and forth: every leg driven, every /power/measured
+  # sample booked (exit 0; 3 otherwise), and at least one leg done.
+  add_test(NAME rtgnav_bench_endurance_short
+    COMMAND rtgnav bench endurance "${CMAKE_CURRENT_SOURCE_DIR}/../../config/scenarios/endurance_loop.yaml"
+            --sim-hours 0.034 --rss-period 30 --json)
+  set_tests_properties(rtgnav_bench_endurance_short PROPERTIES FAIL_REGULAR_EXPRESSION "\"legs\": [01]," TIMEOUT 300
+    ENVIRONMENT "ROS_LOCALHOST_ONLY=1")
   add_test(NAME rtgnav_unknown_command COMMAND rtgnav frobnicate)
   set_tests_properties(rtgnav_unknown_command PROPERTIES WILL_FAIL TRUE)
   # rtgnav plan on the short scenario: JSON for the three modes.

@@ -7,6 +7,7 @@
 //   rtgnav bench perception [--json] [--scans N]
 //   rtgnav bench planner [--json] [--trials N] [--solver lbfgs|ipopt]
 //   rtgnav bench nmpc [--json]
+//   rtgnav bench endurance SCENARIO.yaml [--sim-hours H] [--json]
 //   rtgnav topic list [-t] | info NAME [-v] | echo NAME [TYPE] [--once] [--field a.b] | hz NAME | bw NAME
 //              | pub NAME TYPE 'yaml' [--rate R | --once]
 //   rtgnav node list [-a] | info NAME
@@ -15,6 +16,7 @@
 //                   | generate_artifacts -k DIR [-p POLICY.xml] [-e /name] | list_enclaves DIR
 #include <CLI/CLI.hpp>
 
+#include "bench_endurance.hpp"
 #include "bench_nmpc.hpp"
 #include "mission_command.hpp"
 #include "report_command.hpp"
@@ -84,6 +86,15 @@ int main(int argc, char** argv) {
 
   auto* nmpc = bench->add_subcommand("nmpc", "NMPC solve times over a long closed loop (N_p = 20 and 40)");
   nmpc->add_flag("--json", json, "one JSON object");
+
+  rtgnav_tools::EnduranceOptions endurance;
+  auto* endurance_cmd = bench->add_subcommand(
+      "endurance", "hours of simulated driving back and forth: resident memory and power_budget's books");
+  endurance_cmd->add_option("scenario", endurance.scenario, "the scenario file")->required()->check(CLI::ExistingFile);
+  endurance_cmd->add_option("--sim-hours", endurance.sim_hours, "simulated hours (2)")->check(CLI::PositiveNumber);
+  endurance_cmd->add_option("--rss-period", endurance.rss_period_s, "simulated seconds between memory samples (600)")
+      ->check(CLI::PositiveNumber);
+  endurance_cmd->add_flag("--json", endurance.json, "one JSON object");
 
   // topic and node: a verb each, and the discovery wait before or after it.
   auto graph_command = [&](const char* name, const char* description, double& spin_time_s) {
@@ -187,6 +198,7 @@ int main(int argc, char** argv) {
     return rtgnav_tools::node_command(node);
   }
   if (*nmpc) return rtgnav_tools::bench_nmpc(json);
+  if (*endurance_cmd) return rtgnav_tools::bench_endurance(endurance);
   if (*mission_cmd) return rtgnav_tools::mission_command(mission);
   if (*report) return rtgnav_tools::report_command(report_dir);
   if (*planner) return rtgnav_tools::bench_planner(json, trials, solver);

@@ -35,28 +35,36 @@ std::vector<Parameter> prior_map(const ScenarioWorld& world, const std::string& 
 
 }  // namespace
 
-MissionLog run_mission(const std::string& scenario_path, const ScenarioWorld& world, planner::PlannerMode mode,
-                       const MissionOptions& options) {
+NodeOptions sim_time_options(const std::shared_ptr<Context>& context, std::vector<Parameter> parameters) {
+  NodeOptions node_options;
+  node_options.with_context(context);
+  node_options.parameter_overrides = std::move(parameters);
+  node_options.append_parameter_override("use_sim_time", true);
+  return node_options;
+}
+
+std::shared_ptr<Context> mission_context(bool enable_dds, const std::string& log_level) {
   ContextOptions context_options;
-  context_options.enable_dds = options.enable_dds;
+  context_options.enable_dds = enable_dds;
   context_options.discovery_range = DiscoveryRange::Localhost;
   const auto context = Context::make(context_options);
-  context->logging()->set_default_level(parse_log_level(options.log_level));
-  auto options_with = [&](std::vector<Parameter> parameters) {
-    NodeOptions node_options;
-    node_options.with_context(context);
-    node_options.parameter_overrides = std::move(parameters);
-    node_options.append_parameter_override("use_sim_time", true);
-    return node_options;
-  };
+  context->logging()->set_default_level(parse_log_level(log_level));
+  return context;
+}
+
+std::vector<std::shared_ptr<Node>> load_mission_components(const std::string& scenario_path, const ScenarioWorld& world,
+                                                           planner::PlannerMode mode,
+                                                           const std::shared_ptr<Context>& context,
+                                                           const std::string& work_dir) {
+  auto options_with = [&](std::vector<Parameter> parameters) { return sim_time_options(context, std::move(parameters)); };
   const auto& rover = world.power.rover;
   const Eigen::Vector2d origin = world.terrain.grid.origin_m(), size = world.terrain.grid.size_m();
   std::vector<Parameter> perception{{"map.origin_m", std::vector<double>{origin.x(), origin.y()}},
                                     {"map.size_m", std::vector<double>{size.x(), size.y()}},
                                     {"traversability.tilt_max_deg", rover.limits.tilt_max_deg},
                                     {"traversability.step_max_m", rover.limits.step_max_m}};
-  for (auto& parameter : prior_map(world, options.work_dir)) perception.push_back(std::move(parameter));
-  std::vector<std::shared_ptr<Node>> nodes = {
+  for (auto& parameter : prior_map(world, work_dir)) perception.push_back(std::move(parameter));
+  return {
       load_component("rtgnav_sim::TerrainSimComponent",
                      options_with({{"scenario_file", scenario_path}, {"power_config_file", scenario_path}})),
       load_component("rtgnav_perception::TerrainPerceptionComponent", options_with(perception)),
@@ -70,9 +78,15 @@ MissionLog run_mission(const std::string& scenario_path, const ScenarioWorld& wo
                                    {"mode", std::string(world.power_aware_tracking ? "power_aware" : "paper")}})),
       load_component("rtgnav_power::PowerBudgetComponent", options_with({{"power_config_file", scenario_path}})),
   };
+}
+
+MissionLog run_mission(const std::string& scenario_path, const ScenarioWorld& world, planner::PlannerMode mode,
+                       const MissionOptions& options) {
+  const auto context = mission_context(options.enable_dds, options.log_level);
+  const auto nodes = load_mission_components(scenario_path, world, mode, context, options.work_dir);
 
   MissionLog log;
-  MissionRecorder recorder(options_with({}), log);
+  MissionRecorder recorder(sim_time_options(context), log);
   DiscreteEventExecutor executor(context, /*publish_clock=*/true);
   for (const auto& node : nodes) executor.add_node(node);
   executor.add_node(recorder.node());
@@ -106,11 +120,8 @@ MissionLog run_mission(const std::string& scenario_path, const ScenarioWorld& wo
 
 MissionLog watch_mission(const ScenarioWorld& world, const WatchOptions& options) {
   const auto context = Context::make();
-  NodeOptions node_options;
-  node_options.with_context(context);
-  node_options.append_parameter_override("use_sim_time", true);
   MissionLog log;
-  MissionRecorder recorder(node_options, log);
+  MissionRecorder recorder(sim_time_options(context), log);
   SingleThreadedExecutor executor;
   executor.add_node(recorder.node());
   const auto wall_start = std::chrono::steady_clock::now();

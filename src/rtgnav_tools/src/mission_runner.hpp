@@ -6,7 +6,12 @@
 // a `mission` node records what the evaluator needs.
 #pragma once
 
+#include <memory>
 #include <string>
+#include <vector>
+
+#include "rtgnav_core/context.hpp"
+#include "rtgnav_core/node.hpp"
 
 #include "mission_log.hpp"
 #include "rtgnav_planner/planner.hpp"
@@ -22,6 +27,19 @@ struct MissionOptions {
   std::string work_dir = "/tmp";  // where the coarse prior DEM is written for perception
   std::string log_level = "warn"; // the components' log level (debug, info, warn, error, fatal)
 };
+
+// The mission's context: DDS only when asked (localhost), the components' log level.
+std::shared_ptr<rtgnav::Context> mission_context(bool enable_dds, const std::string& log_level);
+// Node options on `context` with simulated time and these parameters.
+rtgnav::NodeOptions sim_time_options(const std::shared_ptr<rtgnav::Context>& context,
+                                     std::vector<rtgnav::Parameter> parameters = {});
+// The five components of a mission on `context`, configured from the scenario (the coarse
+// prior DEM written to work_dir). Throws std::runtime_error as run_mission.
+std::vector<std::shared_ptr<rtgnav::Node>> load_mission_components(const std::string& scenario_path,
+                                                                   const ScenarioWorld& world,
+                                                                   rtgnav::planner::PlannerMode mode,
+                                                                   const std::shared_ptr<rtgnav::Context>& context,
+                                                                   const std::string& work_dir);
 
 // Throws std::runtime_error (a component that fails to load or to configure, a prior map
 // that cannot be written) before the simulation starts.
