@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <optional>
@@ -28,6 +29,17 @@ inline int isolate_dds() {
   const int domain = 1 + static_cast<int>(getpid() % 200);
   setenv("ROS_DOMAIN_ID", std::to_string(domain).c_str(), 1);
   return domain;
+}
+
+// What a shell command prints on stdout (for a failure's diagnosis).
+inline std::string output_of(const std::string& command) {
+  std::string text;
+  if (std::FILE* pipe = popen(command.c_str(), "r")) {
+    char buffer[4096];
+    for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) text.append(buffer, n);
+    pclose(pipe);
+  }
+  return text;
 }
 
 // Polls `condition` every 10 ms until it holds or `timeout` passes.
