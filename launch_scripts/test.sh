@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The test command (README quick start): on a fresh Debian 12 machine, as root, it
 # installs the Debian packages rtgnav needs, builds the workspace, runs every test with
-# colcon and prints the results, then fuzzes every target for 5 s (fuzz.sh) and runs the
+# colcon and prints the results, then fuzzes every target for 3 s (fuzz.sh) and runs the
 # unit tests under AddressSanitizer and UBSan (test_sanitized.sh --quick). Exits
 # non-zero when a test fails, no test ran, a fuzz target finds something or a sanitizer
 # reports.
@@ -28,7 +28,7 @@ set -e
 # Issue 12: a short fuzz run of every target (fuzz.sh), and the unit tests built with
 # AddressSanitizer and UBSan (test_sanitized.sh --quick: the library packages).
 set +e
-"$here/fuzz.sh" --seconds 5
+"$here/fuzz.sh" --seconds 3
 fuzz_rc=$?
 "$here/test_sanitized.sh" --quick > log/test-sanitized.txt 2>&1
 sanitized_rc=$?

@@ -67,7 +67,13 @@ int main(int argc, char** argv) {
          odom->pose.pose.position.x, odom->pose.pose.position.y, odom->pose.pose.position.z, odom->pose.pose.orientation.w,
          odom->twist.twist.linear.x);
   rtgnav_msgs_msg_dds__PowerStatus_* status = rtgnav_msgs_msg_dds__PowerStatus___alloc();
-  if (!take_one(status_reader, status, 30.0)) return fail("no rt/power/status in 30 s");
+  /* One from after the first power sample: before it power_budget reports the configured
+     cap as stale (state 4, consumed 0 W), and a probe matched that early takes such one. */
+  const dds_time_t status_deadline = dds_time() + DDS_SECS(30);
+  do {
+    const double left_s = (double)(status_deadline - dds_time()) / 1e9;
+    if (left_s <= 0 || !take_one(status_reader, status, left_s)) return fail("no rt/power/status after a power sample in 30 s");
+  } while (status->state == rtgnav_msgs_msg_dds__PowerStatus_Constants_STATE_STALE);
   printf("power_status: state %u available_w %.1f limit_w %.1f consumed_w %.1f battery_soc %.4f\n", status->state,
          status->available_w, status->limit_w, status->consumed_w, status->battery_soc);
 

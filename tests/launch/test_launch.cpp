@@ -105,9 +105,11 @@ TEST_F(LaunchTest, ARespawningProcessComesBackAfterItDies) {
   EXPECT_NE(launch.output().find("[talker-1]: respawning in"), std::string::npos) << launch.output();
   const pid_t second = started_pids(launch.output(), "talker-1")[1];
   EXPECT_NE(second, first);
-  // The new talker is heard again by the container's listener.
+  // The new talker is heard again by the container's listener: any of its messages (its
+  // first may go out before the two match, and be lost: volatile, as in a clean CI run
+  // where the listener heard 2 on).
   const size_t respawned_at = launch.output().find("respawning in");
-  EXPECT_TRUE(wait_until([&] { return launch.output().find("I heard: [Hello World: 1]", respawned_at) != std::string::npos; }, 10s))
+  EXPECT_TRUE(wait_until([&] { return launch.output().find("I heard: [Hello World: ", respawned_at) != std::string::npos; }, 10s))
       << launch.output();
   EXPECT_EQ(launch.interrupt(20s), 0);
   EXPECT_FALSE(alive(second));

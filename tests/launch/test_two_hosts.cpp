@@ -93,7 +93,7 @@ ChildProcess in_namespace(const std::string& ns, const std::vector<std::string>&
 
 TEST(TwoHosts, MissionCrossesTheLinkStopsWhenItIsCutAndResumes) {
   if (geteuid() != 0) GTEST_SKIP() << "network namespaces need root";
-  rtgnav_test::isolate_dds();
+  const int domain = rtgnav_test::isolate_dds();
   const fs::path dir = fs::temp_directory_path() / ("rtgnav_two_hosts_" + std::to_string(getpid()));
   fs::create_directories(dir);
   LinkedNamespaces hosts;
@@ -101,15 +101,25 @@ TEST(TwoHosts, MissionCrossesTheLinkStopsWhenItIsCutAndResumes) {
   const std::string profile = two_host_profile(hosts, dir);
   ASSERT_FALSE(profile.empty()) << "config/dds/multi_host.xml no longer has the expected peer and transport lines";
 
+  // mission_saddle: a 20 s drive (mission_small's terrain, the goal on the saddle).
   const std::string launch_file = RTGNAV_LAUNCH_DIR "/mission_two_hosts.launch.yaml";
-  ChildProcess rover = in_namespace(hosts.rover, {RTGNAV_EXE, "launch", launch_file, "side:=rover"}, profile);
-  ChildProcess ground = in_namespace(hosts.ground, {RTGNAV_EXE, "launch", launch_file, "side:=ground"}, profile);
+  const std::string scenario = RTGNAV_SCENARIO_DIR "/mission_saddle.yaml";
+  ChildProcess rover = in_namespace(hosts.rover, {RTGNAV_EXE, "launch", launch_file, "side:=rover", "scenario:=" + scenario},
+                                    profile);
+  ChildProcess ground = in_namespace(
+      hosts.ground, {RTGNAV_EXE, "launch", launch_file, "side:=ground", "scenario:=" + scenario}, profile);
   // The evaluator on the rover's side: it sees the rover throughout, the goal crosses the link.
-  ChildProcess evaluate = in_namespace(
-      hosts.rover, {RTGNAV_EXE, "evaluate", RTGNAV_SCENARIO_DIR "/mission_small.yaml", "--json", "--out", (dir / "out").string()},
-      profile);
-  // Mid-run: the graph is up within a few seconds and mission_small drives for 35-60 s.
-  std::this_thread::sleep_for(15s);
+  ChildProcess evaluate =
+      in_namespace(hosts.rover, {RTGNAV_EXE, "evaluate", scenario, "--json", "--out", (dir / "out").string()}, profile);
+  // Mid-run: the cut 4 s after the controller took the first trajectory the goal, sent
+  // across the link, was planned into.
+  ASSERT_TRUE(rtgnav_test::wait_until(
+      [&] { return ground.output().find("[nmpc_tracker]: tracking trajectory") != std::string::npos; }, 60s))
+      << "domain " << domain << "\nground:\n" << ground.output().substr(0, 3000) << "\nrover:\n"
+      << rover.output().substr(0, 3000) << "\nevaluate:\n" << evaluate.output() << "\nrover's UDP sockets:\n"
+      << rtgnav_test::output_of("ip netns exec " + hosts.rover + " ss -uapn 2>&1") << "\nground's UDP sockets:\n"
+      << rtgnav_test::output_of("ip netns exec " + hosts.ground + " ss -uapn 2>&1");
+  std::this_thread::sleep_for(4s);
   ASSERT_TRUE(hosts.set_link(false));
   std::this_thread::sleep_for(2s);
   ASSERT_TRUE(hosts.set_link(true));
