@@ -98,6 +98,13 @@ ControlOutput NmpcController::unsolved_command(CommandSource source, const std::
   return out;
 }
 
+double wheel_speed_now(double measured_m_s, double rate_m_s2, double age_s, double commanded_m_s) {
+  const double carried_on = measured_m_s + rate_m_s2 * std::max(age_s, 0.0);
+  // Towards the command from the measurement, never beyond it.
+  return measured_m_s <= commanded_m_s ? std::clamp(carried_on, measured_m_s, commanded_m_s)
+                                       : std::clamp(carried_on, commanded_m_s, measured_m_s);
+}
+
 ControlOutput NmpcController::stop(const std::string& why, bool immediate) {
   if (immediate) {
     last_input_.setZero();
@@ -117,7 +124,7 @@ ControlOutput NmpcController::turn_to_goal(double heading_error_rad, double dist
 }
 
 ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingReference& reference, double t_s,
-                                   const TerrainAnglesAt& angles) {
+                                   const TerrainAnglesAt& angles, double measured_body_speed_m_s) {
   if (!pose.allFinite()) return stop("odometry is not finite: stopping");
   if (!(reference.duration_s() > 0)) return stop("empty trajectory: stopping");
   if (!std::isfinite(t_s)) return stop("reference time is not finite: stopping");
@@ -159,6 +166,13 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
   NmpcInputs inputs;
   inputs.state = pose;
   inputs.previous_input = last_input_;
+  // U_{-1} is what the wheels do: the last command, unless they are still speeding up to it.
+  // (Still slowing down to one, the next ramp up is gentler than solved and one down draws
+  // less: no power over the cap either way, and the deterministic missions keep their figures.)
+  if (last_input_.x() * last_body_scale_.x() - measured_body_speed_m_s > config_.speed_lag_threshold_m_s) {
+    inputs.previous_input.x() = measured_body_speed_m_s / last_body_scale_.x();
+    out.from_measured_speed = true;
+  }
   double previous_yaw = pose.z();
   for (int k = 1; k <= Np; ++k) {
     Eigen::Vector3d p = reference.at(t_s + k * dt).pose;
@@ -250,8 +264,8 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
     const double tolerance = 1e-6;
     solved = first.x() >= c.v_min_m_s - tolerance && first.x() <= inputs.speed_limit_m_s[0] + tolerance &&
              std::abs(first.y()) <= c.omega_max_rad_s + tolerance &&
-             std::abs(first.x() - last_input_.x()) <= inputs.acceleration_limit_m_s2[0] * dt + tolerance &&
-             std::abs(first.y() - last_input_.y()) <= inputs.yaw_acceleration_limit_rad_s2[0] * dt + tolerance;
+             std::abs(first.x() - inputs.previous_input.x()) <= inputs.acceleration_limit_m_s2[0] * dt + tolerance &&
+             std::abs(first.y() - inputs.previous_input.y()) <= inputs.yaw_acceleration_limit_rad_s2[0] * dt + tolerance;
     if (!solved) out.ipopt_status = 100;  // "solved" outside its own bounds
   }
 

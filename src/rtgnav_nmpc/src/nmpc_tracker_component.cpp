@@ -6,6 +6,8 @@
 // malformed or already over is refused with a warning and the rover stopped. The terrain
 // angles for the body mapping come from the odometry's attitude (the rover sits on the
 // terrain); the power-aware mode takes the cap and the measured power from /power/status.
+// Each solve starts from the wheels' measured speed when they are still speeding up to the
+// last command (it came late), from that command otherwise.
 #include <cmath>
 #include <deque>
 #include <memory>
@@ -59,6 +61,10 @@ class NmpcTrackerComponent : public Node {
     config.deadline_s = declare_parameter<double>("deadline_s", config.deadline_s);
     config.cold_deadline_s = declare_parameter<double>("cold_deadline_s", config.cold_deadline_s);
     config.max_failures = int(declare_parameter<int64_t>("max_failures", config.max_failures));
+    config.speed_lag_threshold_m_s = declare_parameter<double>("speed_lag_threshold_m_s", config.speed_lag_threshold_m_s);
+    if (!(config.speed_lag_threshold_m_s >= 0)) {
+      throw std::invalid_argument("nmpc_tracker: parameter 'speed_lag_threshold_m_s' must be >= 0");
+    }
     const auto& limits = power_.rover.limits;
     config.nmpc.v_max_m_s = limits.v_max_m_s;
     config.nmpc.omega_max_rad_s = limits.omega_max_rad_s;
@@ -141,6 +147,8 @@ class NmpcTrackerComponent : public Node {
     state.omega_rad_s = omega;
     state.phi_rad = here.angles.pitch_rad;
     state.xi_rad = here.angles.attitude_rad;
+    const double wheel_speed_m_s = odom->twist().twist().linear().x();
+    wheel_rate_m_s2_ = 0;
     if (!measured_history_.empty()) {
       const MotionSample& before = measured_history_.back();
       const double dt = (Time(odom->header().stamp()) - before.stamp).seconds();
@@ -148,6 +156,7 @@ class NmpcTrackerComponent : public Node {
         state.xddot_m_s2 = (state.xdot_m_s - before.state.xdot_m_s) / dt;
         state.yddot_m_s2 = (state.ydot_m_s - before.state.ydot_m_s) / dt;
         state.omegadot_rad_s2 = (omega - before.state.omega_rad_s) / dt;
+        wheel_rate_m_s2_ = (wheel_speed_m_s - odom_->twist().twist().linear().x()) / dt;  // odom_: the one before
       }
     }
     measured_history_.push_back({Time(odom->header().stamp()), state});
@@ -198,8 +207,15 @@ class NmpcTrackerComponent : public Node {
     } else {
       const OdometryPose here = odometry_pose(*odom_);
       const nmpc::TerrainAngles angles = here.angles;  // the terrain under the rover, along the horizon too
+      // The wheels' speed now, from odometry of this control period only (an older one says
+      // nothing of a ramp under way now).
+      const double odom_age_s = (now() - Time(odom_->header().stamp())).seconds();
+      const double wheel_speed_m_s =
+          odom_age_s <= controller_->config().nmpc.dt_s
+              ? nmpc::wheel_speed_now(odom_->twist().twist().linear().x(), wheel_rate_m_s2_, odom_age_s, commanded_body_m_s_)
+              : std::nan("");
       out = controller_->step(here.pose, *reference_, (now() - start_).seconds(),
-                              [angles](const Eigen::Vector3d&) { return angles; });
+                              [angles](const Eigen::Vector3d&) { return angles; }, wheel_speed_m_s);
       source = out.source == nmpc::CommandSource::Solved     ? Tracking::SOURCE_SOLVED
                : out.source == nmpc::CommandSource::Fallback ? Tracking::SOURCE_FALLBACK
                : out.source == nmpc::CommandSource::Arrived  ? Tracking::SOURCE_ARRIVED
@@ -210,6 +226,7 @@ class NmpcTrackerComponent : public Node {
     twist.linear().x(out.v_body_m_s);
     twist.angular().z(out.omega_body_rad_s);
     cmd_publisher_->publish(twist);
+    commanded_body_m_s_ = out.v_body_m_s;
 
     rtgnav_msgs::msg::TrackingStatus status;
     status.header().stamp(now().to_msg());
@@ -251,6 +268,8 @@ class NmpcTrackerComponent : public Node {
   std::string refusal_, last_warning_;
   std::shared_ptr<const nav_msgs::msg::Odometry> odom_;
   std::deque<MotionSample> measured_history_;  // recent measured states by odometry stamp
+  double wheel_rate_m_s2_ = 0;    // of the wheels' speed, between the last two odometries
+  double commanded_body_m_s_ = 0;  // the last /cmd_vel's speed
   std::shared_ptr<Publisher<geometry_msgs::msg::Twist>> cmd_publisher_;
   std::shared_ptr<Publisher<rtgnav_msgs::msg::TrackingStatus>> status_publisher_;
   std::shared_ptr<Subscription<rtgnav_msgs::msg::SplineTrajectory>> trajectory_subscription_;

@@ -342,3 +342,72 @@ TEST(NmpcController, ATurnToTheGoalEndsWhenANewTrajectoryTakesOver) {
 }
 
 }  // namespace
+
+namespace {
+
+// The power-aware loop as in real time: the rover stepped at the simulator's 100 Hz with
+// its 50 ms command ramp, every third command landing 20 ms late (a step held up by a plan
+// or a scan). Each step's measured power is the model's (no mismatch: the bias stays near
+// 0, so only the late commands move the peak). Returns the peak over the 10 ms samples.
+double peak_with_late_commands(bool measured_speed_given) {
+  const terrain::TerrainGrid map = ground(std::tan(10 * M_PI / 180));
+  const terrain::SurfaceMapper mapper(map);
+  const power::PowerConfig power;
+  planner::PlanRequest request;
+  request.start_pose = {-18, 0, 0};
+  request.goal_pose = {12, 0, 0};
+  const planner::Plan plan = planner::plan_trajectory(map, mapper, power, request, planner::PlannerMode::Energy);
+  const nmpc::SplineReference reference(plan.trajectory);
+  nmpc::ControllerConfig config = generous_deadline();
+  config.nmpc.power_aware = true;
+  nmpc::NmpcController controller(config, power);
+  controller.set_power_limit(plan.power_limit_w);
+  const double dt = config.nmpc.dt_s, tick = 0.01;
+  sim::KinematicsLimits limits;  // command_ramp_s 0.05, as the simulator's
+  const nmpc::ReferencePoint start = reference.at(0);
+  sim::RoverKinematics rover(mapper, limits, start.pose.x(), start.pose.y(), start.pose.z());
+  double peak_w = 0;
+  int from_measured = 0;
+  const int steps = int((reference.duration_s() + 2.0) / dt);
+  for (int k = 0; k < steps; ++k) {
+    const auto& s = rover.state();
+    const double t = k * dt;
+    controller.add_power_measurement(power::motion_power(power.rover, rover.motion_state()).consumed.value_w,
+                                     rover.motion_state());
+    const nmpc::ControlOutput out = controller.step({s.x_m, s.y_m, s.psi_rad}, reference, t, nmpc::angles_on(mapper),
+                                                    measured_speed_given ? s.v_body_m_s : std::nan(""));
+    from_measured += out.from_measured_speed;
+    const int late_ticks = k % 3 == 1 ? 2 : 0;
+    for (int i = 1; i <= 5; ++i) {
+      if (i == late_ticks + 1) rover.command(out.v_body_m_s, out.omega_body_rad_s, rover.time_s());
+      rover.step_to(t + i * tick);
+      peak_w = std::max(peak_w, power::motion_power(power.rover, rover.motion_state()).consumed.value_w);
+    }
+  }
+  std::printf("late commands, measured speed %s: peak %.2f W of %.2f W, %d solves from the measured speed\n",
+              measured_speed_given ? "given" : "not given", peak_w, plan.power_limit_w, from_measured);
+  EXPECT_EQ(from_measured > 0, measured_speed_given);
+  return peak_w;
+}
+
+}  // namespace
+
+// A command that lands late finds the wheels still ramping to the one before; solved from
+// that last command, the next asks for a harder ramp than it was solved for and the peak
+// goes over the cap. Solved from the wheels' measured speed, it stays within it.
+TEST(NmpcClosedLoop, PowerAwareModeSolvedFromTheWheelsSpeedHoldsTheCapWhenCommandsComeLate) {
+  const double cap_w = power::PowerConfig{}.cap_w();
+  EXPECT_GT(peak_with_late_commands(false), cap_w + 1.0) << "the cause: late commands ramp harder than solved";
+  EXPECT_LE(peak_with_late_commands(true), cap_w);
+}
+
+// By hand: 0.50 m/s rising at 0.4 m/s^2, 10 ms old, towards 0.51: 0.504 now; 30 ms old it
+// would be 0.512, past the command: 0.51. Falling towards 0.2 likewise; no rate: as measured.
+TEST(NmpcController, TheWheelsSpeedNowCarriesTheOdometryOnToTheCommandNotPastIt) {
+  EXPECT_NEAR(nmpc::wheel_speed_now(0.50, 0.4, 0.01, 0.51), 0.504, 1e-12);
+  EXPECT_DOUBLE_EQ(nmpc::wheel_speed_now(0.50, 0.4, 0.03, 0.51), 0.51);
+  EXPECT_NEAR(nmpc::wheel_speed_now(0.30, -0.5, 0.02, 0.20), 0.29, 1e-12);
+  EXPECT_DOUBLE_EQ(nmpc::wheel_speed_now(0.30, -0.5, 0.5, 0.20), 0.20);
+  EXPECT_DOUBLE_EQ(nmpc::wheel_speed_now(0.30, 0.0, 0.02, 0.40), 0.30);
+  EXPECT_DOUBLE_EQ(nmpc::wheel_speed_now(0.30, -0.5, 0.02, 0.40), 0.30) << "a rate away from the command: not carried on";
+}

@@ -206,4 +206,34 @@ TEST(NmpcTrackerComponent, PowerAwareBiasPairsThePowerWithTheOdometryOfItsInstan
   EXPECT_NEAR(status.last()->power_bias_w(), 180.0 - model_w, 1e-9);
 }
 
+// Odometry says the wheels are still below the last command (fresh, at 100 Hz): each solve
+// starts from their speed, so no command asks more than a_max dt above it; from its own
+// last commands (the lag allowance out of the way) the controller ramps on past them.
+TEST(NmpcTrackerComponent, SolvesFromTheWheelsSpeedWhileTheyLagItsCommands) {
+  auto commands_with_the_wheels_held = [](double lag_threshold_m_s) {
+    auto options = untimed();
+    options.parameters.emplace_back("speed_lag_threshold_m_s", lag_threshold_m_s);
+    ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", options);
+    auto& cmd = fixture.record<geometry_msgs::msg::Twist>("/cmd_vel");
+    // Begun 2 s ago: the reference is ahead and the controller wants to speed up.
+    fixture.publish("/trajectory", straight(fixture.now() - rtgnav::Duration::from_seconds(2.0), 4),
+                    rtgnav::TransientLocalQoS(1));
+    for (int tick = 0; tick < 50; ++tick) {
+      nav_msgs::msg::Odometry odom = at(0, 0);
+      odom.header().stamp(fixture.now().to_msg());  // wheels at 0 m/s, whatever was commanded
+      fixture.publish("/odom", odom, rtgnav::SensorDataQoS());
+      fixture.advance(10ms);
+    }
+    EXPECT_TRUE(cmd.wait_for(8, 1s));
+    double fastest = 0;
+    for (const auto& twist : cmd.all()) fastest = std::max(fastest, twist->linear().x());
+    return fastest;
+  };
+  const double a_dt = 0.5 * 0.05;  // the paper's rover at 20 Hz
+  const double from_the_wheels = commands_with_the_wheels_held(5e-4);
+  EXPECT_GT(from_the_wheels, 0.5 * a_dt) << "it does ask to speed up";
+  EXPECT_LE(from_the_wheels, a_dt + 1e-6);  // the controller's own bound check
+  EXPECT_GT(commands_with_the_wheels_held(1e9), 3 * a_dt);
+}
+
 }  // namespace

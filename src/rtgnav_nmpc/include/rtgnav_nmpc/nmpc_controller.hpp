@@ -7,6 +7,7 @@
 // brakes to a stop within the rate limits — never an uncontrolled command.
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <string>
@@ -40,7 +41,18 @@ struct ControllerConfig {
   double tolerance = 1e-5;         // Ipopt tol (1e-6 doubles the iterations, same tracking)
   int max_iterations = 100;
   double power_bias_filter = 0.3;  // weight of a new measured-minus-model sample in the bias
+  // The wheels this far below the last command (the body speed odometry measured): a command
+  // that came late, its ramp up still under way. The solve then starts from the measured speed,
+  // not from the last command: from the command, the next one asked the wheels for more than
+  // the rate and the power it was solved for (real time: 10 % harder, ~3 W over the cap; near
+  // the cap the steps are small, 0.005 m/s at 0.1 m/s^2, and a 20 ms late one lags by 0.002).
+  double speed_lag_threshold_m_s = 5e-4;
 };
+
+// The wheels' speed now, from odometry `age_s` old that measured `measured_m_s` changing at
+// `rate_m_s2`: carried on at that rate, but not past `commanded_m_s` (the wheels ramp to a
+// command and stop there). A stale odometry of a finished ramp then reads no lag.
+double wheel_speed_now(double measured_m_s, double rate_m_s2, double age_s, double commanded_m_s);
 
 enum class CommandSource {
   Solved,          // this step's solve
@@ -60,6 +72,7 @@ struct ControlOutput {
   double cross_track_error_m = 0;               // lateral error to the reference pose now
   double speed_error_m_s = 0;                   // previous commanded speed - reference speed now
   std::string warning;                          // why this step did not solve normally
+  bool from_measured_speed = false;             // solved from the measured speed (the wheels lagged the last command)
 };
 
 class NmpcController {
@@ -71,8 +84,9 @@ class NmpcController {
   // One control step at reference time t_s (seconds into the reference) from the
   // measured pose; `angles` (empty: flat) gives the body mapping at the pose, the speed
   // limit v_max cos(phi) and, in the power-aware mode, the angles along the horizon.
+  // `measured_body_speed_m_s` (NaN: not known) is the wheels' speed now: see speed_lag_threshold_m_s.
   ControlOutput step(const Eigen::Vector3d& pose, const TrackingReference& reference, double t_s,
-                     const TerrainAnglesAt& angles = {});
+                     const TerrainAnglesAt& angles = {}, double measured_body_speed_m_s = std::nan(""));
   // Without a trajectory, with a bad one or bad odometry: command zero now (the wheels'
   // own rate limits brake). After max_failures solver failures step() brakes within the
   // NMPC's rate limits instead (`immediate` false).
