@@ -216,8 +216,13 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
   Recording scan = record_scan(15, 15, 0, rtgnav::Time(0), 1024);
   constexpr int kClouds = 500;  // 10 s at 50 Hz
   double rss_after_2_s = NAN;
+  uint32_t version_at_half = 0;  // the last map seen halfway through the flood
   auto tick = std::chrono::steady_clock::now();
   for (int i = 0; i < kClouds; ++i) {
+    if (i == kClouds / 2) {
+      std::lock_guard<std::mutex> lock(maps_mutex);
+      if (!maps.empty()) version_at_half = maps.back();
+    }
     const auto stamp = sensor->now().to_msg();
     scan.odom.header().stamp(stamp);
     scan.cloud.header().stamp(stamp);
@@ -252,5 +257,9 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
 #endif  // AddressSanitizer keeps freed memory in its 256 MiB quarantine: there RSS grew by 275 MiB
   std::lock_guard<std::mutex> lock(maps_mutex);
   ASSERT_FALSE(maps.empty());
-  EXPECT_GE(maps.back(), 20u) << "the map still grows from the clouds it takes";
+  std::printf("map version %u halfway, %u at the end\n", unsigned(version_at_half), unsigned(maps.back()));
+  // Growth, not a speed: each inserted cloud is one map version, and under AddressSanitizer
+  // an insertion is several times slower (18-42 versions in the 10 s there, 98 without it).
+  EXPECT_GT(maps.back(), version_at_half) << "the map still grows from the clouds it takes in the flood's second half";
+  EXPECT_GE(maps.back(), 2u);
 }
