@@ -3,6 +3,7 @@
 // transient local. rtgnav::perception::TerrainPerception does the work.
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <memory>
 
 #include "nav_msgs/msg/occupancy_grid.hpp"
@@ -80,7 +81,7 @@ class TerrainPerceptionComponent : public Node {
     points_subscription_ = create_subscription<sensor_msgs::msg::PointCloud2>(
         "/points", SensorDataQoS().keep_last(size_t(queue_depth)),
         [this](std::shared_ptr<const sensor_msgs::msg::PointCloud2> cloud) {
-          on_cloud(*cloud);
+          on_cloud(std::move(cloud));
           report_dropped_clouds();
         });
     // On request: a path on ~/save_octree writes the OctoMap there (.bt).
@@ -91,7 +92,9 @@ class TerrainPerceptionComponent : public Node {
                       saved ? "saved" : "could not save", path.data().c_str());
         });
     const double rate_hz = declare_parameter<double>("publish_rate_hz", 2.0);
-    timer_ = create_timer(Duration::from_seconds(1.0 / rate_hz), [this] { publish(); });
+    publish_period_s_ = 1.0 / rate_hz;
+    last_rate_publish_ = now();
+    timer_ = create_timer(Duration::from_seconds(publish_period_s_), [this] { publish_at_rate(); });
     if (!prior.empty()) publish();
   }
 
@@ -115,14 +118,39 @@ class TerrainPerceptionComponent : public Node {
     pose.position = {p.position().x(), p.position().y(), p.position().z()};
     pose.orientation = Eigen::Quaterniond(p.orientation().w(), p.orientation().x(), p.orientation().y(), p.orientation().z());
     history_.add(pose);
+    insert_waiting_clouds();
   }
 
-  void on_cloud(const sensor_msgs::msg::PointCloud2& cloud) {
+  // A cloud ahead of the odometry waits for it: behind on a flood, the executor takes queued
+  // clouds before the odometry of their instants (the flood test skipped 2 of 3 clouds taken).
+  void on_cloud(std::shared_ptr<const sensor_msgs::msg::PointCloud2> cloud) {
+    const double stamp = Time(cloud->header().stamp()).seconds();
+    if (!history_.at(stamp) && history_.is_ahead_of_newest(stamp)) {
+      waiting_clouds_.push_back(std::move(cloud));
+      if (waiting_clouds_.size() > points_subscription_->get_qos().depth()) {
+        waiting_clouds_.pop_front();
+        warn_once("no odometry for clouds as new as the ones waiting for it: the oldest skipped");
+      }
+      return;
+    }
+    insert(*cloud);
+  }
+
+  void insert_waiting_clouds() {
+    while (!waiting_clouds_.empty()) {
+      const double stamp = Time(waiting_clouds_.front()->header().stamp()).seconds();
+      if (!history_.at(stamp) && history_.is_ahead_of_newest(stamp)) return;  // still ahead: clouds are in order
+      insert(*waiting_clouds_.front());
+      waiting_clouds_.pop_front();
+    }
+  }
+
+  void insert(const sensor_msgs::msg::PointCloud2& cloud) {
     const double stamp = Time(cloud.header().stamp()).seconds();
     const auto rover = history_.at(stamp);
     if (!rover) {
       // The same text for each such cloud: with its stamp in it, a flood logged one line per cloud.
-      warn_once("no rover pose at a cloud's stamp (the pose history is empty or older): cloud skipped");
+      warn_once("no rover pose at a cloud's stamp (older than the pose history): cloud skipped");
       return;
     }
     perception::PointCloudView view;
@@ -141,6 +169,15 @@ class TerrainPerceptionComponent : public Node {
     sensor.rotate(rover->orientation);
     const auto result = perception_->add_scan(view, sensor);
     if (!result.accepted) warn_once(result.warning);
+    // The executor takes ready subscriptions before a timer created after them: clouds that
+    // come faster than they are inserted would hold the map back (the flood test saw none
+    // for 5 s). Half a period late, the timer's work is done here.
+    if ((now() - last_rate_publish_).seconds() > 1.5 * publish_period_s_) publish_at_rate();
+  }
+
+  void publish_at_rate() {
+    last_rate_publish_ = now();
+    publish();
   }
 
   // At the first drop, then at most every 10 s while clouds are still being dropped.
@@ -199,9 +236,12 @@ class TerrainPerceptionComponent : public Node {
 
   std::unique_ptr<perception::TerrainPerception> perception_;
   perception::PoseHistory history_;
+  std::deque<std::shared_ptr<const sensor_msgs::msg::PointCloud2>> waiting_clouds_;  // ahead of the odometry
   double mount_height_m_ = 1.0;
   std::string save_path_, last_warning_;
   uint64_t published_version_ = 0;
+  double publish_period_s_ = 0.5;
+  Time last_rate_publish_;
   uint64_t reported_dropped_ = 0;
   std::chrono::steady_clock::time_point next_drop_report_;
   std::shared_ptr<Publisher<rtgnav_msgs::msg::TerrainMap>> map_publisher_;

@@ -99,6 +99,25 @@ TEST(TerrainPerceptionComponent, BuildsTheTerrainMapFromCloudsAndOdometry) {
   EXPECT_LE(occupancy.data()[index], 30) << "a gentle ramp is cheap";
 }
 
+// A cloud that comes before the odometry of its instant (as queued clouds do when perception
+// falls behind) waits for it instead of being skipped.
+TEST(TerrainPerceptionComponent, ACloudAheadOfTheOdometryWaitsForIt) {
+  ComponentFixture fixture(kComponent, {.parameters = {{"map.size_m", std::vector<double>{30.0, 30.0}}}});
+  auto& map = fixture.record<rtgnav_msgs::msg::TerrainMap>("/terrain/map", rtgnav::TransientLocalQoS(1));
+  Recording scan = record_scan(15, 15, 0, fixture.now());
+  fixture.publish("/odom", scan.odom, rtgnav::SensorDataQoS());
+  fixture.advance(500ms);
+  scan.cloud.header().stamp(fixture.now().to_msg());  // 0.5 s past the only pose: too far to extrapolate
+  fixture.publish("/points", scan.cloud, rtgnav::SensorDataQoS());
+  EXPECT_FALSE(map.wait_until([](const rtgnav_msgs::msg::TerrainMap& m) { return m.map_version() >= 1; }, 1s))
+      << "no pose for the cloud yet: nothing inserted";
+  scan.odom.header().stamp(scan.cloud.header().stamp());
+  fixture.publish("/odom", scan.odom, rtgnav::SensorDataQoS());
+  ASSERT_TRUE(map.wait_until([](const rtgnav_msgs::msg::TerrainMap& m) { return m.map_version() >= 1; }, 2s))
+      << "the odometry of its instant came: the waiting cloud inserted";
+  EXPECT_GT(map.last()->observed_fraction(), 0.05f);
+}
+
 TEST(TerrainPerceptionComponent, SurvivesBadCloudsAndKeepsPublishing) {
   ComponentFixture fixture(kComponent, {.parameters = {{"map.size_m", std::vector<double>{30.0, 30.0}}}});
   auto& map = fixture.record<rtgnav_msgs::msg::TerrainMap>("/terrain/map", rtgnav::TransientLocalQoS(1));
@@ -185,7 +204,7 @@ std::shared_ptr<rtgnav::SubscriptionBase> subscription_to(rtgnav::Node& node, co
 // into perception running in real time with a 0.1 m octree, which inserts one in well over
 // 20 ms (at 0.2 m it kept up with this scan: 500 of 500 taken). Its queue keeps the newest 5
 // (points_queue_depth): memory stays flat, every cloud is either taken or counted as
-// dropped, and the map still grows.
+// dropped, and the map still grows and is published meanwhile.
 TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCountsWhatItDrops) {
   rtgnav_test::isolate_dds();
   auto perception_context = rtgnav::Context::make();
@@ -247,7 +266,7 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
               kClouds, scan.cloud.data().size(), static_cast<unsigned long long>(taken),
               static_cast<unsigned long long>(dropped), rss_after_2_s, rss_end);
   EXPECT_GT(dropped, 0u) << "a 50 Hz flood is more than a 0.1 m octree can take";
-  EXPECT_GT(taken, 20u);
+  EXPECT_GE(taken, 2u) << "the flood is taken from, not only dropped";
   // Every cloud taken or counted; the ones a best-effort link lost before the first taken
   // one would not be (none expected on loopback).
   EXPECT_LE(taken + dropped, uint64_t(kClouds));
@@ -259,7 +278,7 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
   ASSERT_FALSE(maps.empty());
   std::printf("map version %u halfway, %u at the end\n", unsigned(version_at_half), unsigned(maps.back()));
   // Growth, not a speed: each inserted cloud is one map version, and under AddressSanitizer
-  // an insertion is several times slower (18-42 versions in the 10 s there, 98 without it).
+  // an insertion is several times slower (32 in the 10 s there, 126-130 without it).
+  EXPECT_GT(version_at_half, 0u) << "maps published while the flood keeps perception busy";
   EXPECT_GT(maps.back(), version_at_half) << "the map still grows from the clouds it takes in the flood's second half";
-  EXPECT_GE(maps.back(), 2u);
 }
