@@ -11,11 +11,8 @@ void PoseHistory::add(const StampedPose& pose) {
 }
 
 std::optional<StampedPose> PoseHistory::at(double time_s, double extrapolation_s) const {
-  if (poses_.empty() || time_s < poses_.front().time_s) return std::nullopt;
-  if (time_s >= poses_.back().time_s) {
-    if (time_s - poses_.back().time_s > extrapolation_s) return std::nullopt;
-    return poses_.back();
-  }
+  if (is_too_far_ahead(time_s, extrapolation_s) || time_s < poses_.front().time_s) return std::nullopt;
+  if (time_s >= poses_.back().time_s) return poses_.back();
   const auto after = std::upper_bound(poses_.begin(), poses_.end(), time_s,
                                       [](double t, const StampedPose& p) { return t < p.time_s; });
   const auto before = std::prev(after);

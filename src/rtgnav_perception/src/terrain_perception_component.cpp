@@ -125,7 +125,7 @@ class TerrainPerceptionComponent : public Node {
   // clouds before the odometry of their instants (the flood test skipped 2 of 3 clouds taken).
   void on_cloud(std::shared_ptr<const sensor_msgs::msg::PointCloud2> cloud) {
     const double stamp = Time(cloud->header().stamp()).seconds();
-    if (!history_.at(stamp) && history_.is_ahead_of_newest(stamp)) {
+    if (history_.is_too_far_ahead(stamp)) {
       waiting_clouds_.push_back(std::move(cloud));
       if (waiting_clouds_.size() > points_subscription_->get_qos().depth()) {
         waiting_clouds_.pop_front();
@@ -139,7 +139,7 @@ class TerrainPerceptionComponent : public Node {
   void insert_waiting_clouds() {
     while (!waiting_clouds_.empty()) {
       const double stamp = Time(waiting_clouds_.front()->header().stamp()).seconds();
-      if (!history_.at(stamp) && history_.is_ahead_of_newest(stamp)) return;  // still ahead: clouds are in order
+      if (history_.is_too_far_ahead(stamp)) return;  // still ahead: clouds are in order
       insert(*waiting_clouds_.front());
       waiting_clouds_.pop_front();
     }

@@ -233,6 +233,11 @@ TEST(PoseHistory, InterpolatesAndRefusesWhatItNoLongerHolds) {
   EXPECT_FALSE(history.at(0.5)) << "older than the 1 s history";
   EXPECT_FALSE(history.at(3.5)) << "too far past the newest";
   EXPECT_TRUE(history.at(3.05));
+  // What a cloud may wait for: too far ahead now, a pose for it may still come; an old one never.
+  EXPECT_TRUE(history.is_too_far_ahead(3.5));
+  EXPECT_FALSE(history.is_too_far_ahead(3.05));
+  EXPECT_FALSE(history.is_too_far_ahead(0.5));
+  EXPECT_TRUE(perception::PoseHistory().is_too_far_ahead(0.0)) << "no pose yet";
 }
 
 }  // namespace

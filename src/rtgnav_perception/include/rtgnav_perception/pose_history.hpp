@@ -23,8 +23,11 @@ class PoseHistory {
   // `extrapolation_s` past it, nullopt if older than the history or too far ahead.
   std::optional<StampedPose> at(double time_s, double extrapolation_s = 0.1) const;
   bool empty() const { return poses_.empty(); }
-  // Whether time_s is past the newest pose (or there is none): a pose for it may still come.
-  bool is_ahead_of_newest(double time_s) const { return poses_.empty() || time_s > poses_.back().time_s; }
+  // Whether time_s is further than `extrapolation_s` past the newest pose, or there is none:
+  // at() refuses it now, but a pose for it may still come.
+  bool is_too_far_ahead(double time_s, double extrapolation_s = 0.1) const {
+    return poses_.empty() || time_s - poses_.back().time_s > extrapolation_s;
+  }
 
  private:
   double span_s_;
