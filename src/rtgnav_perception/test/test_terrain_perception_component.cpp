@@ -251,15 +251,19 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
     tick += 20ms;
     std::this_thread::sleep_until(tick);
   }
-  std::this_thread::sleep_for(1s);  // the last queued clouds are inserted
+  // The last queued clouds are taken (0.5 s each under AddressSanitizer: 1 s left 9 in the
+  // reader there, neither taken nor yet counted as dropped).
+  const auto cloud_subscription = subscription_to(*perception, "/points");
+  ASSERT_NE(cloud_subscription, nullptr);
+  rtgnav_test::wait_until([&] {
+    return cloud_subscription->dds_message_count() + cloud_subscription->dropped_message_count() >= uint64_t(kClouds - 5);
+  });
   const double rss_end = resident_mib();
   perception_executor.cancel();
   sensor_executor.cancel();
   perception_thread.join();
   sensor_thread.join();
 
-  const auto cloud_subscription = subscription_to(*perception, "/points");
-  ASSERT_NE(cloud_subscription, nullptr);
   const uint64_t taken = cloud_subscription->dds_message_count(), dropped = cloud_subscription->dropped_message_count();
   std::printf("%d clouds of %zu bytes published: %llu taken, %llu dropped; resident %.1f MiB after 2 s, "
               "%.1f MiB at the end\n",
