@@ -23,5 +23,5 @@ terrain_perception:
       mount_height_m: 1.0         # sim.lidar.mount_height_m: along body z
     pose_history_s: 2.0
     points_queue_depth: 5         # clouds waiting to be inserted (and, apart, for their odometry); past it the oldest are dropped, counted and logged
-    publish_rate_hz: 2.0          # /terrain/map and /terrain/traversability; half a period late (busy with clouds): after the next insertion
+    publish_rate_hz: 2.0          # /terrain/map and /terrain/traversability
     octree_save_path: ""          # set to write the OctoMap (.bt) on shutdown

@@ -75,15 +75,24 @@ bool Executor::should_stop() const {
 
 std::shared_ptr<Executable> Executor::take_ready() {
   // Nodes in the order they were added, entities in creation order: the same state always
-  // yields the same choice (the discrete-event executor relies on it).
+  // yields the same choice (the discrete-event executor relies on it, its instants keep
+  // the order fair). In real time, round robin, as rclcpp's wait set: an entity that ran
+  // this round waits until every other ready one has had its turn, so an ever-ready
+  // subscription cannot starve a timer created after it (perception's map timer did).
   std::lock_guard<std::mutex> lock(scheduling_mutex_);
-  for (const auto& node : nodes()) {
-    for (auto& executable : node->get_executables()) {
-      if (executable->in_execution.load() || !executable->is_ready()) continue;
-      if (!executable->callback_group->try_claim()) continue;
-      executable->in_execution.store(true);
-      return executable;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    for (const auto& node : nodes()) {
+      for (auto& executable : node->get_executables()) {
+        if (executable->in_execution.load() || !executable->is_ready()) continue;
+        if (round_robin_ && executable->last_round == round_) continue;
+        if (!executable->callback_group->try_claim()) continue;
+        executable->in_execution.store(true);
+        executable->last_round = round_;
+        return executable;
+      }
     }
+    if (!round_robin_) break;
+    ++round_;  // every ready entity has had its turn this round: the next one begins
   }
   return nullptr;
 }
@@ -184,7 +193,7 @@ void MultiThreadedExecutor::spin() {
 }
 
 DiscreteEventExecutor::DiscreteEventExecutor(std::shared_ptr<Context> context, bool publish_clock)
-    : context_(std::move(context)) {
+    : Executor(false), context_(std::move(context)) {
   context_->time_source()->set_driven_by_executor(true);
   if (publish_clock && context_->dds_enabled()) {
     clock_node_ = std::make_shared<Node>("discrete_event_clock", NodeOptions().with_context(context_));

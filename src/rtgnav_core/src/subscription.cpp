@@ -95,25 +95,31 @@ bool SubscriptionBase::is_ready() {
   return !intra_queue_.empty();
 }
 
+// One message per call, as rclcpp takes them: a subscription that is always fed (a flood)
+// must not keep the thread from the node's other subscriptions and timers (draining the
+// queue, perception's cloud callback never returned during a 50 Hz flood and its odometry
+// and map timer waited behind it).
 void SubscriptionBase::execute() {
-  while (true) {
-    std::shared_ptr<const void> message;
-    {
-      std::lock_guard<std::mutex> lock(queue_mutex_);
-      if (intra_queue_.empty()) break;
-      message = std::move(intra_queue_.front());
+  std::shared_ptr<const void> intra_message;
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    if (!intra_queue_.empty()) {
+      intra_message = std::move(intra_queue_.front());
       intra_queue_.pop_front();
     }
+  }
+  if (intra_message) {
     intra_count_.fetch_add(1);
-    dispatch(message);
+    dispatch(intra_message);
+    return;
   }
   if (reader_ == nullptr || !dds_data_.exchange(false)) return;
-  // Cleared before taking: a sample arriving during the loop sets the flag again.
+  // Cleared before taking: a sample arriving meanwhile sets the flag again.
   while (true) {
     std::shared_ptr<void> message = make_message();
     fdds::SampleInfo info;
     if (reader_->take_next_sample(message.get(), &info) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      break;
+      return;
     }
     if (!info.valid_data) continue;
     const Gid writer = to_gid(info.sample_identity.writer_guid());
@@ -122,7 +128,9 @@ void SubscriptionBase::execute() {
     }
     count_dropped_before(writer, info.sample_identity.sequence_number().to64long());
     dds_count_.fetch_add(1);
+    dds_data_.store(true);  // more may wait in the reader: the next call takes them, or finds none
     dispatch(message);
+    return;
   }
 }
 

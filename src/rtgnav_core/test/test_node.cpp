@@ -252,6 +252,52 @@ TEST(Executors, DefaultGroupIsMutuallyExclusiveReentrantGroupIsNot) {
   EXPECT_EQ(run_two_timers(node->create_callback_group(rtgnav::CallbackGroup::Type::Reentrant)), 2);
 }
 
+// rclcpp's scheduling: a subscription takes one message per turn and every ready entity
+// has its turn before any runs again. Two subscriptions that feed themselves (always a
+// message waiting) alternate; before, the first drained its queue, refills included, and
+// the second waited for it to run dry.
+TEST(Executors, EverReadySubscriptionsTakeTurnsOneMessageEach) {
+  auto context = intra_context();
+  auto node = std::make_shared<Node>("node", NodeOptions().with_context(context));
+  std::string order;
+  auto self_feeding = [&](const std::string& topic, char tag) {
+    auto publisher = node->create_publisher<std_msgs::msg::Int64>(topic, rtgnav::QoS(10));
+    auto subscription = node->create_subscription<std_msgs::msg::Int64>(
+        topic, rtgnav::QoS(10), [&order, publisher, tag](const std_msgs::msg::Int64& m) {
+          order.push_back(tag);
+          if (m.data() < 20) {
+            std_msgs::msg::Int64 next;
+            next.data(m.data() + 1);
+            publisher->publish(next);
+          }
+        });
+    publisher->publish(std_msgs::msg::Int64());
+    return subscription;
+  };
+  auto a = self_feeding("a", 'a');
+  auto b = self_feeding("b", 'b');
+  rtgnav::SingleThreadedExecutor executor;
+  executor.add_node(node);
+  executor.spin_some();
+  std::string alternating;
+  for (int i = 0; i < 21; ++i) alternating += "ab";
+  EXPECT_EQ(order, alternating);
+}
+
+// A timer that is always due (1 ns period) created first must not starve one created after
+// it: in a 50 Hz flood, perception's map timer did (no map for 5 s).
+TEST(Executors, AnAlwaysReadyEntityDoesNotStarveOneCreatedAfterIt) {
+  auto context = intra_context();
+  auto node = std::make_shared<Node>("node", NodeOptions().with_context(context));
+  int busy_calls = 0, timer_calls = 0;
+  auto busy = node->create_wall_timer(std::chrono::nanoseconds(1), [&] { ++busy_calls; });
+  auto timer = node->create_wall_timer(std::chrono::milliseconds(5), [&] { ++timer_calls; });
+  rtgnav::SingleThreadedExecutor executor;
+  executor.add_node(node);
+  EXPECT_TRUE(executor.spin_until([&] { return timer_calls >= 3; }, rtgnav::Duration::from_seconds(5.0)));
+  EXPECT_GT(busy_calls, timer_calls);
+}
+
 TEST(Executors, ContextShutdownStopsSpin) {
   auto context = intra_context();
   auto node = std::make_shared<Node>("node", NodeOptions().with_context(context));

@@ -92,9 +92,7 @@ class TerrainPerceptionComponent : public Node {
                       saved ? "saved" : "could not save", path.data().c_str());
         });
     const double rate_hz = declare_parameter<double>("publish_rate_hz", 2.0);
-    publish_period_s_ = 1.0 / rate_hz;
-    last_rate_publish_ = now();
-    timer_ = create_timer(Duration::from_seconds(publish_period_s_), [this] { publish_at_rate(); });
+    timer_ = create_timer(Duration::from_seconds(1.0 / rate_hz), [this] { publish(); });
     if (!prior.empty()) publish();
   }
 
@@ -169,15 +167,6 @@ class TerrainPerceptionComponent : public Node {
     sensor.rotate(rover->orientation);
     const auto result = perception_->add_scan(view, sensor);
     if (!result.accepted) warn_once(result.warning);
-    // The executor takes ready subscriptions before a timer created after them: clouds that
-    // come faster than they are inserted would hold the map back (the flood test saw none
-    // for 5 s). Half a period late, the timer's work is done here.
-    if ((now() - last_rate_publish_).seconds() > 1.5 * publish_period_s_) publish_at_rate();
-  }
-
-  void publish_at_rate() {
-    last_rate_publish_ = now();
-    publish();
   }
 
   // At the first drop, then at most every 10 s while clouds are still being dropped.
@@ -240,8 +229,6 @@ class TerrainPerceptionComponent : public Node {
   double mount_height_m_ = 1.0;
   std::string save_path_, last_warning_;
   uint64_t published_version_ = 0;
-  double publish_period_s_ = 0.5;
-  Time last_rate_publish_;
   uint64_t reported_dropped_ = 0;
   std::chrono::steady_clock::time_point next_drop_report_;
   std::shared_ptr<Publisher<rtgnav_msgs::msg::TerrainMap>> map_publisher_;

@@ -59,7 +59,7 @@ class Executable {
   virtual ~Executable() = default;
   // Has work now (data to take; for timers: due on their clock).
   virtual bool is_ready() = 0;
-  // Runs the pending callbacks. Called by one thread at a time.
+  // Runs the next pending callback (a subscription: one message). One thread at a time.
   virtual void execute() = 0;
   // Timers: when they are next due, and on which clock. Others: nullopt.
   virtual std::optional<Time> next_deadline() const { return std::nullopt; }
@@ -67,6 +67,7 @@ class Executable {
 
   std::shared_ptr<CallbackGroup> callback_group;
   std::atomic<bool> in_execution{false};
+  uint64_t last_round = 0;  // the executor's round it last ran in (Executor::take_ready)
 };
 
 }  // namespace rtgnav

@@ -22,7 +22,9 @@ namespace rtgnav {
 
 class Executor {
  public:
-  Executor() = default;
+  // round_robin: each ready entity runs once per round (SingleThreaded, MultiThreaded),
+  // otherwise always the first ready one in creation order (DiscreteEvent).
+  explicit Executor(bool round_robin = true) : round_robin_(round_robin) {}
   virtual ~Executor();
   Executor(const Executor&) = delete;
   Executor& operator=(const Executor&) = delete;
@@ -63,6 +65,8 @@ class Executor {
   mutable std::mutex nodes_mutex_;
   std::vector<Attached> attached_;
   std::mutex scheduling_mutex_;
+  const bool round_robin_;
+  uint64_t round_ = 1;  // guarded by scheduling_mutex_
   std::mutex wait_mutex_;
   std::condition_variable wake_;
   uint64_t wake_count_ = 0;
