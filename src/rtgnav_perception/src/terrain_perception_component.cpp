@@ -119,8 +119,9 @@ class TerrainPerceptionComponent : public Node {
     insert_waiting_clouds();
   }
 
-  // A cloud ahead of the odometry waits for it: behind on a flood, the executor takes queued
-  // clouds before the odometry of their instants (the flood test skipped 2 of 3 clouds taken).
+  // A cloud ahead of the odometry waits for it: the two topics come on separate readers, so a
+  // cloud may be taken before the odometry of its instant (before the executor took turns,
+  // the flood test skipped 2 of 3 clouds taken for that).
   void on_cloud(std::shared_ptr<const sensor_msgs::msg::PointCloud2> cloud) {
     const double stamp = Time(cloud->header().stamp()).seconds();
     if (history_.is_too_far_ahead(stamp)) {
