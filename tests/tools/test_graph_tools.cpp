@@ -12,6 +12,8 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
+#include <sched.h>
+
 #include <regex>
 
 #include "rtgnav_core/message_yaml.hpp"
@@ -79,6 +81,35 @@ TEST_F(GraphToolsTest, ListInfoEchoHzAndBwSeeATalker) {
   // as received (24-28 B seen here).
   EXPECT_TRUE(std::regex_search(bw.output, std::regex("from [0-9]+ messages\n\tMessage size mean: 2[3-8] B"))) << bw.output;
   EXPECT_EQ(talker.interrupt(), 0);
+}
+
+// A new participant's first discovery exchange races its own start-up: Fast DDS 2.9
+// announces it before attaching its receivers, so a peer on the same core, answering
+// within 0.2 ms, can be dropped, and answers again only at its next periodic
+// announcement. With Fast DDS's default period (3 s) `topic list` missed the talker in 7
+// of 16 runs with both on one core; rtgnav's participants announce every 0.5 s, within
+// the tools' 1 s window.
+TEST_F(GraphToolsTest, TopicListSeesATalkerOnTheSameCoreEveryTime) {
+  cpu_set_t before, one_core;
+  ASSERT_EQ(sched_getaffinity(0, sizeof before, &before), 0);
+  CPU_ZERO(&one_core);
+  CPU_SET(0, &one_core);
+  ASSERT_EQ(sched_setaffinity(0, sizeof one_core, &one_core), 0);  // the children inherit it
+  {
+    ChildProcess talker(RTGNAV_TALKER_EXE, {"--ros-args", "-p", "period_s:=0.1"});
+    ASSERT_TRUE(rtgnav_test::wait_until([&] { return talker.output().find("Publishing") != std::string::npos; }, 10s))
+        << talker.output();
+    int missed = 0;
+    for (int run = 0; run < 8; ++run) {
+      const ToolRun list = run_rtgnav({"topic", "list"});
+      if (list.output.find("/chatter\n") == std::string::npos) {
+        ++missed;
+        std::printf("run %d: no /chatter in\n%s", run, list.output.c_str());
+      }
+    }
+    EXPECT_EQ(missed, 0) << "of 8 runs";
+  }
+  ASSERT_EQ(sched_setaffinity(0, sizeof before, &before), 0);
 }
 
 TEST_F(GraphToolsTest, PubReachesAListenerAndBadInputIsAClearError) {

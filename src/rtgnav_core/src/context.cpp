@@ -74,6 +74,19 @@ void receive_discovery_on_one_socket(fdds::DomainParticipantQos& qos,
   udp.maxInitialPeersRange = kLoopbackParticipantsMax;
 }
 
+// Fast DDS 2.9 sends a new participant's first announcement before it attaches its
+// receivers (RTPSParticipantImpl::enable: BuiltinProtocols::enable, then RegisterReceiver).
+// An answer that comes back in that gap is dropped — a peer on the same core answers
+// within 0.2 ms — and the peer, which knows the newcomer by then, answers it again only
+// at its next periodic announcement. At Fast DDS's default period, 3 s, `rtgnav topic
+// list` then saw nothing in its 1 s window (7 of 16 runs with both on one core). The same
+// order is in Fast DDS's master, so rtgnav's participants announce every 0.5 s unless a
+// profile sets the period; the lease (20 s) is unchanged.
+void announce_often_for_late_joiners(fdds::DomainParticipantQos& qos) {
+  auto& period = qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod;
+  if (period == eprosima::fastrtps::Duration_t(3, 0)) period = eprosima::fastrtps::Duration_t(0, 500000000);
+}
+
 size_t gid_size_from_environment() {
   const std::string text = env("RTGNAV_GID_SIZE");
   if (text.empty()) return 16;
@@ -233,6 +246,7 @@ void Context::create_participant() {
                        "' in the loaded Fast DDS profiles");
   }
   qos.name("rtgnav");
+  announce_often_for_late_joiners(qos);
   ParticipantSecurity security;
   SecuritySettings security_settings;
   try {
