@@ -7,6 +7,7 @@
   <topics subscribe="ALLOW">
     <topic>clock</topic>
     <topic>odom</topic>
+    <topic>power/measured</topic>
     <topic>power/status</topic>
     <topic>trajectory</topic>
   </topics>

@@ -64,7 +64,8 @@ void NmpcController::reset() {
   steps_since_solution_ = 0;
 }
 
-void NmpcController::add_power_measurement(double measured_w, const power::MotionState& measured_state) {
+void NmpcController::add_power_measurement(double measured_w, const power::MotionState& measured_state, double t_s) {
+  if (!std::isfinite(t_s) || (have_bias_ && !(t_s > last_bias_sample_s_))) return;
   double model_w;
   try {
     // The bias is taken against the world's model (the paper's, with the yaw braking
@@ -76,8 +77,11 @@ void NmpcController::add_power_measurement(double measured_w, const power::Motio
   }
   const double sample = measured_w - model_w;
   if (!std::isfinite(sample)) return;
-  power_bias_w_ = have_bias_ ? (1 - config_.power_bias_filter) * power_bias_w_ + config_.power_bias_filter * sample : sample;
+  // The weight of a sample by the time since the last: the same filter at any sample rate.
+  const double weight = have_bias_ ? 1 - std::exp(-(t_s - last_bias_sample_s_) / config_.power_bias_time_constant_s) : 1.0;
+  power_bias_w_ += weight * (sample - power_bias_w_);
   have_bias_ = true;
+  last_bias_sample_s_ = t_s;
 }
 
 void NmpcController::ramp_input_towards(double v_m_s, double omega_rad_s) {

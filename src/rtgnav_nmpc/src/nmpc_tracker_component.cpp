@@ -5,7 +5,8 @@
 // continuing from the last command (rate limits: no jump); a trajectory that is empty,
 // malformed or already over is refused with a warning and the rover stopped. The terrain
 // angles for the body mapping come from the odometry's attitude (the rover sits on the
-// terrain); the power-aware mode takes the cap and the measured power from /power/status.
+// terrain). The power-aware mode takes the cap from /power/status and learns its power
+// bias from /power/measured (each sample against the odometry of its instant).
 // Each solve starts from the wheels' measured speed when they are still speeding up to the
 // last command (it came late), from that command otherwise.
 #include <cmath>
@@ -17,6 +18,7 @@
 #include "nav_msgs/msg/odometry.hpp"
 #include "rtgnav_core/component.hpp"
 #include "rtgnav_core/silence_watch.hpp"
+#include "rtgnav_msgs/msg/power_sample.hpp"
 #include "rtgnav_msgs/msg/power_status.hpp"
 #include "rtgnav_msgs/msg/spline_trajectory.hpp"
 #include "rtgnav_msgs/msg/tracking_status.hpp"
@@ -58,6 +60,11 @@ class NmpcTrackerComponent : public Node {
     config.nmpc.prediction_horizon = int(declare_parameter<int64_t>("prediction_horizon", 20));
     config.nmpc.control_horizon = int(declare_parameter<int64_t>("control_horizon", 10));
     config.nmpc.power_margin_w = declare_parameter<double>("power_margin_w", config.nmpc.power_margin_w);
+    config.power_bias_time_constant_s =
+        declare_parameter<double>("power_bias_time_constant_s", config.power_bias_time_constant_s);
+    if (!(config.power_bias_time_constant_s > 0)) {
+      throw std::invalid_argument("nmpc_tracker: parameter 'power_bias_time_constant_s' must be > 0");
+    }
     config.deadline_s = declare_parameter<double>("deadline_s", config.deadline_s);
     config.cold_deadline_s = declare_parameter<double>("cold_deadline_s", config.cold_deadline_s);
     config.max_failures = int(declare_parameter<int64_t>("max_failures", config.max_failures));
@@ -90,14 +97,13 @@ class NmpcTrackerComponent : public Node {
             RTGNAV_INFO(get_logger(), "/power/status is back: tracking on its cap again");
           }
           if (std::isfinite(status.limit_w())) controller_->set_power_limit(status.limit_w());
-          // The bias pairs the power with the motion state of the same instant: a state a
-          // tick off around a command change is tens of watts off (measured: jumps of 2 W
-          // in the bias, the cap overshot by 4 W).
-          const MotionSample* state = measured_at(Time(status.consumed_stamp()));
-          if (state && std::isfinite(status.consumed_w())) {
-            controller_->add_power_measurement(status.consumed_w(), state->state);
-          }
         });
+    // Every 100 Hz sample, not power_budget's 10 Hz summary: the bias learns a patch of
+    // ground that resists more within a tenth of a second, not half a second (real time:
+    // the rover sped up on the old patch's bias, 4 W over the cap).
+    measured_power_subscription_ = create_subscription<rtgnav_msgs::msg::PowerSample>(
+        "/power/measured", SensorDataQoS(),
+        [this](const rtgnav_msgs::msg::PowerSample& sample) { learn_bias(Time(sample.header().stamp()), sample.consumed_w()); });
     timer_ = create_timer(Duration::from_seconds(config.nmpc.dt_s), [this] { control(); });
   }
 
@@ -138,46 +144,79 @@ class NmpcTrackerComponent : public Node {
   // The odometry, and the projected motion state it implies for the power bias.
   void measure(std::shared_ptr<const nav_msgs::msg::Odometry> odom) {
     const OdometryPose here = odometry_pose(*odom);
-    power::MotionState state;
-    const double v = odom->twist().twist().linear().x() * std::cos(here.angles.pitch_rad);
-    const double omega = odom->twist().twist().angular().z() * std::cos(here.angles.attitude_rad);
-    state.xdot_m_s = v * std::cos(here.pose.z());
-    state.ydot_m_s = v * std::sin(here.pose.z());
-    state.psi_rad = here.pose.z();
-    state.omega_rad_s = omega;
-    state.phi_rad = here.angles.pitch_rad;
-    state.xi_rad = here.angles.attitude_rad;
+    const Time stamp(odom->header().stamp());
+    const Eigen::Vector2d end_speed(odom->twist().twist().linear().x() * std::cos(here.angles.pitch_rad),
+                                    odom->twist().twist().angular().z() * std::cos(here.angles.attitude_rad));
     const double wheel_speed_m_s = odom->twist().twist().linear().x();
     wheel_rate_m_s2_ = 0;
-    if (!measured_history_.empty()) {
-      const MotionSample& before = measured_history_.back();
-      const double dt = (Time(odom->header().stamp()) - before.stamp).seconds();
-      if (dt > 1e-4) {  // accelerations by differences of consecutive odometry
-        state.xddot_m_s2 = (state.xdot_m_s - before.state.xdot_m_s) / dt;
-        state.yddot_m_s2 = (state.ydot_m_s - before.state.ydot_m_s) / dt;
-        state.omegadot_rad_s2 = (omega - before.state.omega_rad_s) / dt;
-        wheel_rate_m_s2_ = (wheel_speed_m_s - odom_->twist().twist().linear().x()) / dt;  // odom_: the one before
+    const double tick_s = odom_ ? (stamp - Time(odom_->header().stamp())).seconds() : 0.0;
+    if (tick_s > 1e-4) {
+      wheel_rate_m_s2_ = (wheel_speed_m_s - odom_->twist().twist().linear().x()) / tick_s;
+      // A power sample is the mean over its tick: paired with the mean speeds over the tick
+      // and the change of those means, not with the speeds at its end. Against the end's, a
+      // tick where the ramp to a command starts or stops reads the acceleration a tick
+      // early: ~25 W off at 0.9 m/s, at every command, which a 100 Hz bias would follow.
+      const Eigen::Vector2d mean_speed = 0.5 * (end_speed + last_end_speed_);
+      power::MotionState state;
+      state.xdot_m_s = mean_speed.x() * std::cos(here.pose.z());
+      state.ydot_m_s = mean_speed.x() * std::sin(here.pose.z());
+      state.psi_rad = here.pose.z();
+      state.omega_rad_s = mean_speed.y();
+      state.phi_rad = here.angles.pitch_rad;
+      state.xi_rad = here.angles.attitude_rad;
+      if (!measured_history_.empty() && last_tick_s_ > 0) {
+        const MotionSample& before = measured_history_.back();
+        const double spacing_s = 0.5 * (last_tick_s_ + tick_s);  // between the two ticks' midpoints
+        state.xddot_m_s2 = (state.xdot_m_s - before.state.xdot_m_s) / spacing_s;
+        state.yddot_m_s2 = (state.ydot_m_s - before.state.ydot_m_s) / spacing_s;
+        state.omegadot_rad_s2 = (state.omega_rad_s - before.state.omega_rad_s) / spacing_s;
+        measured_history_.push_back({stamp, state, true});
+      } else {
+        measured_history_.push_back({stamp, state, false});  // no rate yet: no bias from it
       }
+      if (measured_history_.size() > kMeasuredHistory) measured_history_.pop_front();
     }
-    measured_history_.push_back({Time(odom->header().stamp()), state});
-    if (measured_history_.size() > kMeasuredHistory) measured_history_.pop_front();
+    last_end_speed_ = end_speed;
+    last_tick_s_ = tick_s;
     odom_ = std::move(odom);
+    learn_bias_from_samples_awaiting(stamp);
   }
 
   struct MotionSample {
     Time stamp;
     power::MotionState state;
+    bool complete;  // its accelerations known
   };
   static constexpr size_t kMeasuredHistory = 64;  // 0.64 s of 100 Hz odometry
 
   // The measured state at exactly `stamp` (odometry and power samples share the sim's tick), or null.
   const MotionSample* measured_at(Time stamp) const {
     for (auto it = measured_history_.rbegin(); it != measured_history_.rend(); ++it) {
-      if (it->stamp == stamp) return &*it;
+      if (it->stamp == stamp) return it->complete ? &*it : nullptr;
       if (it->stamp < stamp) break;
     }
     return nullptr;
   }
+
+  // A power sample teaches the bias against the motion state of its own instant; over DDS
+  // it may come before that instant's odometry (another topic), so it waits for it a little.
+  void learn_bias(Time stamp, double consumed_w) {
+    if (!std::isfinite(consumed_w)) return;
+    if (const MotionSample* state = measured_at(stamp)) {
+      controller_->add_power_measurement(consumed_w, state->state, stamp.seconds());
+    } else if (!odom_ || Time(odom_->header().stamp()) < stamp) {
+      samples_awaiting_odometry_.push_back({stamp, consumed_w});
+      if (samples_awaiting_odometry_.size() > kSamplesAwaitingOdometry) samples_awaiting_odometry_.pop_front();
+    }
+  }
+  void learn_bias_from_samples_awaiting(Time odometry_stamp) {
+    while (!samples_awaiting_odometry_.empty() && samples_awaiting_odometry_.front().first <= odometry_stamp) {
+      const auto [stamp, consumed_w] = samples_awaiting_odometry_.front();
+      samples_awaiting_odometry_.pop_front();
+      if (stamp == odometry_stamp) learn_bias(stamp, consumed_w);  // older: its odometry never came
+    }
+  }
+  static constexpr size_t kSamplesAwaitingOdometry = 8;
 
   // power_budget gone quiet (killed, or its link cut): the last cap it sent may be anything
   // by now, the configured nominal one is what the rover was built for.
@@ -206,7 +245,6 @@ class NmpcTrackerComponent : public Node {
       source = Tracking::SOURCE_SAFE_STOP;
     } else {
       const OdometryPose here = odometry_pose(*odom_);
-      const nmpc::TerrainAngles angles = here.angles;  // the terrain under the rover, along the horizon too
       // The wheels' speed now, from odometry of this control period only (an older one says
       // nothing of a ramp under way now).
       const double odom_age_s = (now() - Time(odom_->header().stamp())).seconds();
@@ -214,6 +252,7 @@ class NmpcTrackerComponent : public Node {
           odom_age_s <= controller_->config().nmpc.dt_s
               ? nmpc::wheel_speed_now(odom_->twist().twist().linear().x(), wheel_rate_m_s2_, odom_age_s, commanded_body_m_s_)
               : std::nan("");
+      const nmpc::TerrainAngles angles = here.angles;  // the terrain under the rover, along the horizon too
       out = controller_->step(here.pose, *reference_, (now() - start_).seconds(),
                               [angles](const Eigen::Vector3d&) { return angles; }, wheel_speed_m_s);
       source = out.source == nmpc::CommandSource::Solved     ? Tracking::SOURCE_SOLVED
@@ -268,6 +307,9 @@ class NmpcTrackerComponent : public Node {
   std::string refusal_, last_warning_;
   std::shared_ptr<const nav_msgs::msg::Odometry> odom_;
   std::deque<MotionSample> measured_history_;  // recent measured states by odometry stamp
+  Eigen::Vector2d last_end_speed_ = Eigen::Vector2d::Zero();  // projected v, omega at the last odometry
+  double last_tick_s_ = 0;                      // between the last two odometries
+  std::deque<std::pair<Time, double>> samples_awaiting_odometry_;  // power samples (stamp, W) ahead of their odometry
   double wheel_rate_m_s2_ = 0;    // of the wheels' speed, between the last two odometries
   double commanded_body_m_s_ = 0;  // the last /cmd_vel's speed
   std::shared_ptr<Publisher<geometry_msgs::msg::Twist>> cmd_publisher_;
@@ -275,6 +317,7 @@ class NmpcTrackerComponent : public Node {
   std::shared_ptr<Subscription<rtgnav_msgs::msg::SplineTrajectory>> trajectory_subscription_;
   std::shared_ptr<Subscription<nav_msgs::msg::Odometry>> odom_subscription_;
   std::shared_ptr<Subscription<rtgnav_msgs::msg::PowerStatus>> power_subscription_;
+  std::shared_ptr<Subscription<rtgnav_msgs::msg::PowerSample>> measured_power_subscription_;
   std::shared_ptr<Timer> timer_;
 };
 

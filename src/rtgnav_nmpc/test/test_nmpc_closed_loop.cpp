@@ -104,7 +104,7 @@ ClosedLoop run(nmpc::NmpcController& controller, const nmpc::TrackingReference& 
     if (true_w > result.peak_true_w) result.peak_time_s = t;
     result.peak_true_w = std::max(result.peak_true_w, true_w);
     result.max_bias_w = std::max(result.max_bias_w, controller.power_bias_w());
-    controller.add_power_measurement(true_w, state);
+    controller.add_power_measurement(true_w, state, rover.time_s());
   }
   result.rms_lateral_m = std::sqrt(lateral2 / result.steps);
   result.rms_speed_m_s = std::sqrt(speed2 / result.steps);
@@ -373,7 +373,7 @@ double peak_with_late_commands(bool measured_speed_given) {
     const auto& s = rover.state();
     const double t = k * dt;
     controller.add_power_measurement(power::motion_power(power.rover, rover.motion_state()).consumed.value_w,
-                                     rover.motion_state());
+                                     rover.motion_state(), rover.time_s());
     const nmpc::ControlOutput out = controller.step({s.x_m, s.y_m, s.psi_rad}, reference, t, nmpc::angles_on(mapper),
                                                     measured_speed_given ? s.v_body_m_s : std::nan(""));
     from_measured += out.from_measured_speed;

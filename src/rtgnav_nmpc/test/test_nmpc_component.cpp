@@ -2,12 +2,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "geometry_msgs/msg/twist.hpp"
 #include "nav_msgs/msg/odometry.hpp"
+#include "rtgnav_msgs/msg/power_sample.hpp"
 #include "rtgnav_msgs/msg/power_status.hpp"
 #include "rtgnav_msgs/msg/spline_trajectory.hpp"
 #include "rtgnav_msgs/msg/tracking_status.hpp"
+#include "rtgnav_nmpc/nmpc_controller.hpp"
 #include "rtgnav_planner/trajectory_message.hpp"
 #include "rtgnav_power/motion_power.hpp"
 #include "rtgnav_power/power_config.hpp"
@@ -137,9 +140,6 @@ TEST(NmpcTrackerComponent, BadOdometryAndBadTrajectoriesStopTheRoverWithAWarning
   expect_refused(not_finite, "non-finite coefficient");
 }
 
-// The power-aware bias pairs each /power/status with the odometry of its sample's instant
-// (consumed_stamp): the first pairing sets the bias to measured minus the model at that
-// state; a sample without odometry of its own instant teaches nothing.
 // power_budget killed (issue 12): its last cap stands only power_status_timeout_s (1 s);
 // then the configured nominal cap, said in the status and the log, until it is back.
 TEST(NmpcTrackerComponent, FallsBackToTheNominalCapWhenPowerStatusStops) {
@@ -167,43 +167,64 @@ TEST(NmpcTrackerComponent, FallsBackToTheNominalCapWhenPowerStatusStops) {
   EXPECT_FALSE(status.last()->nominal_power_fallback());
 }
 
-TEST(NmpcTrackerComponent, PowerAwareBiasPairsThePowerWithTheOdometryOfItsInstant) {
+// The power-aware bias learns from each /power/measured sample against the motion over its
+// tick: the mean of the tick's two odometry speeds and the change of those means. The first
+// pairing sets the bias to measured minus the model at that state; later ones move it by
+// 1 - exp(-gap / power_bias_time_constant_s); a sample without odometry of its own instant
+// teaches nothing, and one that comes before its odometry waits for it.
+TEST(NmpcTrackerComponent, PowerAwareBiasPairsEachPowerSampleWithTheMotionOfItsTick) {
   auto options = untimed();
   options.parameters.emplace_back("mode", std::string("power_aware"));
   ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", options);
   auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
-  auto odometry = [&](double v_m_s) {
+  auto odometry = [&](double v_m_s, std::optional<rtgnav::Time> stamp = std::nullopt) {
     nav_msgs::msg::Odometry odom = at(0, 0);
-    odom.header().stamp(fixture.now().to_msg());
+    odom.header().stamp(stamp.value_or(fixture.now()).to_msg());
     odom.twist().twist().linear().x(v_m_s);
     return odom;
   };
-  fixture.publish("/odom", odometry(0.5), rtgnav::SensorDataQoS());
-  fixture.advance(10ms);
-  const rtgnav::Time steady = fixture.now();  // 0.5 m/s, not accelerating
-  fixture.publish("/odom", odometry(0.5), rtgnav::SensorDataQoS());
-  fixture.advance(10ms);
-  fixture.publish("/odom", odometry(0.7), rtgnav::SensorDataQoS());  // 20 m/s^2: a very different state
-  fixture.advance(10ms);
   auto power = [](rtgnav::Time sampled, double consumed_w) {
-    rtgnav_msgs::msg::PowerStatus message;
-    message.limit_w(200.0);
+    rtgnav_msgs::msg::PowerSample message;
+    message.header().stamp(sampled.to_msg());
     message.consumed_w(consumed_w);
-    message.consumed_stamp(sampled.to_msg());
     return message;
   };
+  for (int i = 0; i < 2; ++i) {
+    fixture.publish("/odom", odometry(0.5), rtgnav::SensorDataQoS());
+    fixture.advance(10ms);
+  }
+  const rtgnav::Time steady = fixture.now();  // its tick: 0.5 m/s throughout, not accelerating
+  fixture.publish("/odom", odometry(0.5), rtgnav::SensorDataQoS());
+  fixture.advance(5ms);
   // 400 W at an instant without odometry: were it paired with any state, the filter would
   // mix it into the bias below.
-  fixture.publish("/power/status", power(steady + rtgnav::Duration::from_seconds(0.005), 400.0), rtgnav::QoS(10));
-  fixture.advance(100ms);
-  fixture.publish("/power/status", power(steady, 180.0), rtgnav::QoS(10));
-  fixture.advance(100ms);
+  fixture.publish("/power/measured", power(fixture.now(), 400.0), rtgnav::SensorDataQoS());
+  fixture.advance(5ms);
+  fixture.publish("/odom", odometry(0.7), rtgnav::SensorDataQoS());  // mean 0.6 m/s, 10 m/s^2: a very different state
+  fixture.advance(10ms);
+  fixture.publish("/power/measured", power(steady, 180.0), rtgnav::SensorDataQoS());
+  fixture.advance(50ms);
   ASSERT_TRUE(status.last());
   const rtgnav::power::PowerConfig rover;  // the component's default: the paper's rover
-  rtgnav::power::MotionState state;
-  state.xdot_m_s = 0.5;
-  const double model_w = rtgnav::power::motion_power(rover.rover, state, rover.options).consumed.value_w;
-  EXPECT_NEAR(status.last()->power_bias_w(), 180.0 - model_w, 1e-9);
+  auto model_w = [&](double v_m_s, double a_m_s2) {
+    rtgnav::power::MotionState state;
+    state.xdot_m_s = v_m_s;
+    state.xddot_m_s2 = a_m_s2;
+    return rtgnav::power::motion_power(rover.rover, state, rover.options).consumed.value_w;
+  };
+  const double first_bias_w = 180.0 - model_w(0.5, 0.0);
+  EXPECT_NEAR(status.last()->power_bias_w(), first_bias_w, 1e-9);
+
+  // A sample ahead of its tick's odometry (another topic over DDS), then the odometry.
+  const rtgnav::Time later = fixture.now();  // 70 ms after `steady`, 60 ms after the last odometry (0.7 m/s)
+  fixture.publish("/power/measured", power(later, 190.0), rtgnav::SensorDataQoS());
+  fixture.advance(1ms);
+  fixture.publish("/odom", odometry(0.7, later), rtgnav::SensorDataQoS());  // its tick: mean 0.7 m/s
+  fixture.advance(50ms);
+  // The mean speeds 0.6 and 0.7 m/s belong to their ticks' midpoints: (10 + 60) / 2 ms apart.
+  const double later_sample_w = 190.0 - model_w(0.7, (0.7 - 0.6) / 0.035);
+  const double weight = 1 - std::exp(-0.070 / rtgnav::nmpc::ControllerConfig().power_bias_time_constant_s);
+  EXPECT_NEAR(status.last()->power_bias_w(), first_bias_w + weight * (later_sample_w - first_bias_w), 1e-9);
 }
 
 // Odometry says the wheels are still below the last command (fresh, at 100 Hz): each solve

@@ -40,7 +40,12 @@ struct ControllerConfig {
   double turn_done_rad = 0.2;      // turn in place at most turn_rate_rad_s until it is this close to ahead
   double tolerance = 1e-5;         // Ipopt tol (1e-6 doubles the iterations, same tracking)
   int max_iterations = 100;
-  double power_bias_filter = 0.3;  // weight of a new measured-minus-model sample in the bias
+  // The bias is an exponential mean of measured - model samples with this time constant: a
+  // patch of ground that resists more is learnt within 0.15 s (samples at 100 Hz; a sensor's
+  // noise sigma leaves sqrt(dt / 2 tau) sigma = 0.32 sigma in it). Chosen on lunar_paper's
+  // terrain with 11 seeds (README, "The NMPC tracker"): 0.05 s kept the rover within the cap
+  // on all, 0.1 s (and the 10 Hz /power/status bias before) not.
+  double power_bias_time_constant_s = 0.05;
   // The wheels this far below the last command (the body speed odometry measured): a command
   // that came late, its ramp up still under way. The solve then starts from the measured speed,
   // not from the last command: from the command, the next one asked the wheels for more than
@@ -91,11 +96,12 @@ class NmpcController {
   // own rate limits brake). After max_failures solver failures step() brakes within the
   // NMPC's rate limits instead (`immediate` false).
   ControlOutput stop(const std::string& why, bool immediate = true);
-  // Power-aware mode: the cap now, and a measured power sample with the measured motion
-  // state it was drawn at: the bias is a filtered mean of measured - model(state).
+  // Power-aware mode: the cap now, and a measured power sample taken at `t_s` with the
+  // measured motion state it was drawn at: the bias is a filtered mean of measured -
+  // model(state). A sample not later than the last one teaches nothing.
   void set_power_limit(double limit_w) { power_limit_w_ = limit_w; }
   double power_limit_w() const { return power_limit_w_; }
-  void add_power_measurement(double measured_w, const power::MotionState& measured_state);
+  void add_power_measurement(double measured_w, const power::MotionState& measured_state, double t_s);
   double power_bias_w() const { return power_bias_w_; }
   // Forget the warm start (a new trajectory).
   void reset();
@@ -122,6 +128,7 @@ class NmpcController {
   bool have_solution_ = false;
   double power_limit_w_ = 0, power_bias_w_ = 0;
   bool have_bias_ = false;
+  double last_bias_sample_s_ = 0;
 };
 
 }  // namespace rtgnav::nmpc
