@@ -99,7 +99,7 @@ class NmpcTrackerComponent : public Node {
           if (std::isfinite(status.limit_w())) controller_->set_power_limit(status.limit_w());
         });
     // Every 100 Hz sample, not power_budget's 10 Hz summary: the bias learns a patch of
-    // ground that resists more within a tenth of a second, not half a second (real time:
+    // ground that resists more within 0.15 s, not half a second (real time:
     // the rover sped up on the old patch's bias, 4 W over the cap).
     measured_power_subscription_ = create_subscription<rtgnav_msgs::msg::PowerSample>(
         "/power/measured", SensorDataQoS(),
