@@ -2,7 +2,7 @@
 # Fuzzes rtgnav's readers of outside bytes with libFuzzer (issue 12): the CDR decoding of
 # every interface package's types, and the parameter, launch, scenario and power-books YAML readers.
 #
-#   launch_scripts/fuzz.sh [--seconds S] [--build-only] [TARGET ...]
+#   launch_scripts/fuzz.sh [--seconds S] [TARGET ...]
 #
 # Builds tests/fuzz with clang++ into build_fuzz/ against the normal build (install/, which
 # must exist: launch_scripts/build.sh), then runs each target (default: all) for S seconds
@@ -11,21 +11,18 @@
 # kept there for the next. An input that crashes, leaks, reads out of bounds, lets an
 # exception out, or gets an error that does not name its file is saved as
 # build_fuzz/findings/<target>/crash-* and the script exits non-zero. Reproduce one with
-# `build_fuzz/<target> FILE`. --build-only: build the targets, run none (test.sh builds them
-# while the colcon tests run).
+# `build_fuzz/<target> FILE`.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$here/env.sh"
 cd "$rtgnav_root"
 
 seconds=10
-build_only=false
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds="$2"; shift 2 ;;
-    --build-only) build_only=true; shift ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
     -*) echo "fuzz.sh: unknown option '$1'" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
   esac
@@ -45,7 +42,6 @@ cmake -S tests/fuzz -B build_fuzz -DCMAKE_CXX_COMPILER=clang++-14 "${launcher[@]
 start_s=$(date +%s)
 cmake --build build_fuzz -j2 >build_fuzz/build.log 2>&1 || { tail -40 build_fuzz/build.log >&2; echo "fuzz.sh: the build failed (build_fuzz/build.log)" >&2; exit 1; }
 echo "fuzz.sh: built in $(( $(date +%s) - start_s )) s"
-$build_only && exit 0
 
 if [ ${#targets[@]} -eq 0 ]; then  # every target tests/fuzz/CMakeLists.txt built
   for exe in build_fuzz/fuzz_*; do [ -x "$exe" ] && [ -f "$exe" ] && targets+=("$(basename "$exe")"); done

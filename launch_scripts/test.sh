@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
 # The test command (README quick start): on a fresh Debian 12 machine, as root, it
 # installs the Debian packages rtgnav needs, builds the workspace, runs every test with
-# colcon and prints the results (building the fuzz targets and the instrumented packages
-# meanwhile, in the idle scheduling class), then fuzzes every target for 3 s (fuzz.sh) and
-# runs the unit tests under AddressSanitizer and UBSan (test_sanitized.sh --quick). Exits
+# colcon and prints the results, then fuzzes every target for 3 s (fuzz.sh) and runs the
+# unit tests under AddressSanitizer and UBSan (test_sanitized.sh --quick). Exits
 # non-zero when a test fails, no test ran, a fuzz target finds something or a sanitizer
 # reports.
 set -euo pipefail
@@ -14,17 +13,6 @@ cd "$rtgnav_root"
 "$here/install_deps.sh"
 "$here/build.sh"
 
-# The fuzz targets and the instrumented packages compile while the colcon tests run: the
-# tests, most of their time real-time missions, leave about half of the two cores idle.
-# The builds run in the idle scheduling class (SCHED_IDLE): they get only what the tests
-# leave, so the tests' timing is as without them. fuzz.sh and test_sanitized.sh below find
-# them built (or build what is left, reporting any error).
-mkdir -p log
-chrt --idle 0 setsid bash -c '"$1/fuzz.sh" --build-only && "$1/test_sanitized.sh" --quick --build-only' _ "$here" \
-  > log/instrumented-builds.txt 2>&1 &
-builds_pid=$!
-trap 'kill -- "-$builds_pid" 2>/dev/null || true' EXIT  # its own process group (setsid)
-
 rm -rf build/*/Testing build/*/test_results
 set +e
 "${RTGNAV_COLCON[@]}" test --metas colcon.meta --parallel-workers 1 \
@@ -32,14 +20,6 @@ set +e
   --ctest-args --output-on-failure
 test_rc=$?
 set -e
-wait_start_s=$(date +%s)
-if wait "$builds_pid"; then
-  echo "test.sh: the instrumented builds finished $(( $(date +%s) - wait_start_s )) s after the tests"
-else
-  tail -20 log/instrumented-builds.txt >&2
-  echo "test.sh: the instrumented builds failed (log/instrumented-builds.txt): fuzz.sh and test_sanitized.sh try again" >&2
-fi
-trap - EXIT
 set +e
 "${RTGNAV_COLCON[@]}" test-result --verbose | tee log/test-result.txt
 result_rc=${PIPESTATUS[0]}  # non-zero when any test failed, whatever the summary's wording

@@ -5,7 +5,7 @@
 # ThreadSanitizer. Builds into build_sanitize_<name>/ first (launch_scripts/build.sh), then
 # runs the tests there. Exits non-zero when a test fails or a sanitizer reports.
 #
-#   launch_scripts/test_sanitized.sh [--quick] [--build-only]
+#   launch_scripts/test_sanitized.sh [--quick]
 #
 # --quick (what test.sh, and so CI, runs): the eight library packages without rtgnav_tools,
 # whose tests are mostly composed missions (5 minutes instrumented) and whose readers of
@@ -13,10 +13,6 @@
 # three NMPC closed loops (NmpcClosedLoop.*: over 3 of the 5.2 minutes under AddressSanitizer,
 # hundreds of solves of the code the NMPC's other tests solve once each), to keep CI within
 # its 30 minutes.
-#
-# --build-only: only the instrumented build, on top of the normal build in install/ (which
-# it does not run: launch_scripts/build.sh first); test.sh builds it while the colcon tests
-# run in the same build tree.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$here/env.sh"
@@ -25,29 +21,18 @@ cd "$rtgnav_root"
 packages=(rtgnav_core rtgnav_testing rtgnav_power rtgnav_terrain rtgnav_sim rtgnav_perception
           rtgnav_planner rtgnav_nmpc rtgnav_tools)
 ctest_exclude=()
-build_only=false
-for option in "$@"; do
-  case "$option" in
-    --quick) unset 'packages[-1]'; ctest_exclude=(-E '^NmpcClosedLoop\.') ;;  # rtgnav_tools, the last
-    --build-only) build_only=true ;;
-    *) echo "test_sanitized.sh: unknown option '$option' (--quick, --build-only)" >&2; exit 2 ;;
-  esac
-done
+case "${1:-}" in
+  --quick) unset 'packages[-1]'; ctest_exclude=(-E '^NmpcClosedLoop\.') ;;  # rtgnav_tools, the last
+  "") ;;
+  *) echo "test_sanitized.sh: unknown option '$1' (--quick)" >&2; exit 2 ;;
+esac
 export RTGNAV_SANITIZE="${RTGNAV_SANITIZE:-address,undefined}"
 name=${RTGNAV_SANITIZE//,/_}
 # The interface packages (generated type support, no rtgnav logic) are taken from the normal
 # build, uninstrumented like Debian's libraries: instrumenting them is most of the build time.
-if $build_only; then
-  if [ ! -f install/setup.bash ]; then
-    echo "test_sanitized.sh: install/setup.bash is missing: run launch_scripts/build.sh first" >&2
-    exit 2
-  fi
-else
-  RTGNAV_SANITIZE= "$here/build.sh"
-fi
+RTGNAV_SANITIZE= "$here/build.sh"
 set +u; source install/setup.bash; set -u
 "$here/build.sh" --packages-select "${packages[@]}"
-$build_only && exit 0
 
 suppressions="$rtgnav_root/config/sanitizers"
 # new_delete_type_mismatch=0: Fast DDS 2.9 itself (not instrumented, Debian's build) deletes
