@@ -99,11 +99,15 @@ class NmpcTrackerComponent : public Node {
           if (std::isfinite(status.limit_w())) controller_->set_power_limit(status.limit_w());
         });
     // Every 100 Hz sample, not power_budget's 10 Hz summary: the bias learns a patch of
-    // ground that resists more within 0.15 s, not half a second (real time:
-    // the rover sped up on the old patch's bias, 4 W over the cap).
-    measured_power_subscription_ = create_subscription<rtgnav_msgs::msg::PowerSample>(
-        "/power/measured", SensorDataQoS(),
-        [this](const rtgnav_msgs::msg::PowerSample& sample) { learn_bias(Time(sample.header().stamp()), sample.consumed_w()); });
+    // ground that resists more within 0.15 s, not half a second (real time: the rover sped
+    // up on the old patch's bias, 4 W over the cap). Only the power-aware mode uses a bias:
+    // the paper's mode does not take the 100 Hz stream (across a link, on a split graph).
+    if (config.nmpc.power_aware) {
+      measured_power_subscription_ = create_subscription<rtgnav_msgs::msg::PowerSample>(
+          "/power/measured", SensorDataQoS(), [this](const rtgnav_msgs::msg::PowerSample& sample) {
+            learn_bias(Time(sample.header().stamp()), sample.consumed_w());
+          });
+    }
     timer_ = create_timer(Duration::from_seconds(config.nmpc.dt_s), [this] { control(); });
   }
 
@@ -245,6 +249,7 @@ class NmpcTrackerComponent : public Node {
       source = Tracking::SOURCE_SAFE_STOP;
     } else {
       const OdometryPose here = odometry_pose(*odom_);
+      const nmpc::TerrainAngles angles = here.angles;  // the terrain under the rover, along the horizon too
       // The wheels' speed now, from odometry of this control period only (an older one says
       // nothing of a ramp under way now).
       const double odom_age_s = (now() - Time(odom_->header().stamp())).seconds();
@@ -252,7 +257,6 @@ class NmpcTrackerComponent : public Node {
           odom_age_s <= controller_->config().nmpc.dt_s
               ? nmpc::wheel_speed_now(odom_->twist().twist().linear().x(), wheel_rate_m_s2_, odom_age_s, commanded_body_m_s_)
               : std::nan("");
-      const nmpc::TerrainAngles angles = here.angles;  // the terrain under the rover, along the horizon too
       out = controller_->step(here.pose, *reference_, (now() - start_).seconds(),
                               [angles](const Eigen::Vector3d&) { return angles; }, wheel_speed_m_s);
       source = out.source == nmpc::CommandSource::Solved     ? Tracking::SOURCE_SOLVED
