@@ -293,6 +293,14 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
     if (!have_solution_ || failures_ > config_.max_failures) return stop(why + ": braking to a stop", false);
     ++steps_since_solution_;  // the last good solution's input for this step
     u = solver_->x.segment<2>(problem.input_index(std::min(steps_since_solution_, Nc - 1), 0));
+    // That input was solved as a change from the solution's input before it. From wheels
+    // still behind that one (a command that came late: a fallback itself leaves after the
+    // deadline), or after a fallback so cut, it would ramp harder than solved, over the cap
+    // (real time: 215 W on the flat). The same change, from the wheels or the cut input.
+    const double solved_before_m_s = solver_->x[problem.input_index(std::min(steps_since_solution_ - 1, Nc - 1), 0)];
+    if (inputs.previous_input.x() < solved_before_m_s) {
+      u.x() = std::max(c.v_min_m_s, std::min(u.x(), inputs.previous_input.x() + (u.x() - solved_before_m_s)));
+    }
     out.source = CommandSource::Fallback;
     out.warning = why + ": following the last good solution";
   }

@@ -349,7 +349,9 @@ namespace {
 // its 50 ms command ramp, every third command landing 20 ms late (a step held up by a plan
 // or a scan). Each step's measured power is the model's (no mismatch: the bias stays near
 // 0, so only the late commands move the peak). Returns the peak over the 10 ms samples.
-double peak_with_late_commands(bool measured_speed_given) {
+// With every_warm_solve_late, each warm solve misses its deadline (a loaded machine): the
+// rover drives on fallbacks, braking after max_failures of them, then a cold solve.
+double peak_with_late_commands(bool measured_speed_given, bool every_warm_solve_late = false) {
   const terrain::TerrainGrid map = ground(std::tan(10 * M_PI / 180));
   const terrain::SurfaceMapper mapper(map);
   const power::PowerConfig power;
@@ -359,10 +361,12 @@ double peak_with_late_commands(bool measured_speed_given) {
   const planner::Plan plan = planner::plan_trajectory(map, mapper, power, request, planner::PlannerMode::Energy);
   const nmpc::SplineReference reference(plan.trajectory);
   nmpc::ControllerConfig config = generous_deadline();
+  if (every_warm_solve_late) config.deadline_s = 1e-9;
   config.nmpc.power_aware = true;
   nmpc::NmpcController controller(config, power);
   controller.set_power_limit(plan.power_limit_w);
   const double dt = config.nmpc.dt_s, tick = 0.01;
+  int fallbacks = 0;
   sim::KinematicsLimits limits;  // command_ramp_s 0.05, as the simulator's
   const nmpc::ReferencePoint start = reference.at(0);
   sim::RoverKinematics rover(mapper, limits, start.pose.x(), start.pose.y(), start.pose.z());
@@ -377,6 +381,7 @@ double peak_with_late_commands(bool measured_speed_given) {
     const nmpc::ControlOutput out = controller.step({s.x_m, s.y_m, s.psi_rad}, reference, t, nmpc::angles_on(mapper),
                                                     measured_speed_given ? s.v_body_m_s : std::nan(""));
     from_measured += out.from_measured_speed;
+    fallbacks += out.source == nmpc::CommandSource::Fallback;
     const int late_ticks = k % 3 == 1 ? 2 : 0;
     for (int i = 1; i <= 5; ++i) {
       if (i == late_ticks + 1) rover.command(out.v_body_m_s, out.omega_body_rad_s, rover.time_s());
@@ -384,9 +389,11 @@ double peak_with_late_commands(bool measured_speed_given) {
       peak_w = std::max(peak_w, power::motion_power(power.rover, rover.motion_state()).consumed.value_w);
     }
   }
-  std::printf("late commands, measured speed %s: peak %.2f W of %.2f W, %d solves from the measured speed\n",
-              measured_speed_given ? "given" : "not given", peak_w, plan.power_limit_w, from_measured);
+  std::printf("late commands, measured speed %s%s: peak %.2f W of %.2f W, %d steps from the measured speed, %d fallbacks\n",
+              measured_speed_given ? "given" : "not given", every_warm_solve_late ? ", every warm solve late" : "",
+              peak_w, plan.power_limit_w, from_measured, fallbacks);
   EXPECT_EQ(from_measured > 0, measured_speed_given);
+  EXPECT_EQ(fallbacks > 0, every_warm_solve_late);
   return peak_w;
 }
 
@@ -399,6 +406,14 @@ TEST(NmpcClosedLoop, PowerAwareModeSolvedFromTheWheelsSpeedHoldsTheCapWhenComman
   const double cap_w = power::PowerConfig{}.cap_w();
   EXPECT_GT(peak_with_late_commands(false), cap_w + 1.0) << "the cause: late commands ramp harder than solved";
   EXPECT_LE(peak_with_late_commands(true), cap_w);
+}
+
+// A fallback leaves after the deadline, often onto wheels still ramping to the command
+// before: its solution's input, applied as it is, ramped harder than solved (real time:
+// 215 W on the flat; here 212.5 W). Applied as its solution's change from the wheels, it
+// holds the cap (198.2 W).
+TEST(NmpcClosedLoop, PowerAwareFallbacksTakeTheirChangeFromTheWheelsSpeedWhenCommandsComeLate) {
+  EXPECT_LE(peak_with_late_commands(true, true), power::PowerConfig{}.cap_w());
 }
 
 // By hand: 0.50 m/s rising at 0.4 m/s^2, 10 ms old, towards 0.51: 0.504 now; 30 ms old it

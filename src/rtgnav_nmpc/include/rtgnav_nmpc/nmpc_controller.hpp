@@ -51,6 +51,7 @@ struct ControllerConfig {
   // not from the last command: from the command, the next one asked the wheels for more than
   // the rate and the power it was solved for (real time: 10 % harder, ~3 W over the cap; near
   // the cap the steps are small, 0.005 m/s at 0.1 m/s^2, and a 20 ms late one lags by 0.002).
+  // A fallback likewise applies its solution's change from the measured speed.
   double speed_lag_threshold_m_s = 5e-4;
 };
 
@@ -77,7 +78,7 @@ struct ControlOutput {
   double cross_track_error_m = 0;               // lateral error to the reference pose now
   double speed_error_m_s = 0;                   // previous commanded speed - reference speed now
   std::string warning;                          // why this step did not solve normally
-  bool from_measured_speed = false;             // solved from the measured speed (the wheels lagged the last command)
+  bool from_measured_speed = false;             // solved (or a fallback's change taken) from the measured speed: the wheels lagged the last command
 };
 
 class NmpcController {
