@@ -5,16 +5,53 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "rtgnav_testing/child_process.hpp"
 
 using namespace std::chrono_literals;
 using rtgnav_test::ChildProcess;
+namespace fs = std::filesystem;
 
 namespace {
 
 using Env = std::vector<std::pair<std::string, std::string>>;
+
+// The evaluator's time series around its highest measured power, when that is over the cap:
+// a real-time peak that only a CI run showed can be read from the log.
+void print_samples_around_the_peak(const fs::path& csv, double cap_w) {
+  std::ifstream in(csv);
+  std::string header;
+  if (!std::getline(in, header)) return;
+  std::vector<std::string> rows;
+  size_t column = 0, peak_row = 0;
+  double peak_w = -1;
+  {
+    std::stringstream names(header);
+    std::string name;
+    for (size_t i = 0; std::getline(names, name, ','); ++i) {
+      if (name == "measured_power_w") column = i;
+    }
+  }
+  for (std::string row; std::getline(in, row);) {
+    std::stringstream fields(row);
+    std::string field;
+    for (size_t i = 0; i <= column && std::getline(fields, field, ','); ++i) {
+    }
+    const double w = std::strtod(field.c_str(), nullptr);
+    if (w > peak_w) peak_w = w, peak_row = rows.size();
+    rows.push_back(row);
+  }
+  if (!(peak_w > cap_w)) return;
+  std::printf("samples around the peak (%.1f W), from %s:\n%s\n", peak_w, csv.c_str(), header.c_str());
+  for (size_t i = peak_row > 30 ? peak_row - 30 : 0; i < std::min(rows.size(), peak_row + 10); ++i) {
+    std::printf("%s\n", rows[i].c_str());
+  }
+}
 
 // Launches `launch_file` (with `arguments`) and `rtgnav evaluate` (in `evaluate_env`).
 YAML::Node run_launched(const std::string& launch_file, const std::vector<std::string>& arguments = {},
@@ -23,7 +60,10 @@ YAML::Node run_launched(const std::string& launch_file, const std::vector<std::s
   std::vector<std::string> launch_args = {"launch", RTGNAV_LAUNCH_DIR "/" + launch_file, "scenario:=" + scenario};
   launch_args.insert(launch_args.end(), arguments.begin(), arguments.end());
   ChildProcess launch(RTGNAV_EXE, launch_args);
-  ChildProcess evaluate(RTGNAV_EXE, {"evaluate", scenario, "--json", "--graph-wait", "60"}, evaluate_env);
+  const fs::path out = fs::temp_directory_path() / ("rtgnav_mission_launch_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  ChildProcess evaluate(RTGNAV_EXE, {"evaluate", scenario, "--json", "--graph-wait", "60", "--out", out.string()},
+                        evaluate_env);
   const int code = evaluate.wait_for_exit(240s);
   const std::string output = evaluate.output();
   EXPECT_EQ(launch.interrupt(30s), 0) << launch.output().substr(0, 4000);
@@ -35,6 +75,8 @@ YAML::Node run_launched(const std::string& launch_file, const std::vector<std::s
   }
   std::printf("%s: %s\n", launch_file.c_str(), output.substr(json).c_str());  // the measured figures, in the log
   const YAML::Node run = YAML::Load(output.substr(json));
+  if (run.IsMap()) print_samples_around_the_peak(out / "energy.csv", run["power_limit_w"].as<double>());
+  fs::remove_all(out);
   if (run.IsMap() && !run["reached_goal"].as<bool>()) {
     // What the components said (their warnings: no plan, late solves): why the run ended so.
     const std::string graph = launch.output();
