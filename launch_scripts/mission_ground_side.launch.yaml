@@ -44,11 +44,7 @@ launch:
     respawn_delay: $(var respawn_delay)
     param:
     - {from: $(var config)/nmpc.yaml}
+    - {from: $(var config)/nmpc_real_time.yaml}
     - {name: power_config_file, value: $(var scenario)}
     - {name: mode, value: $(var tracking)}
-    # Real time: commands land late at times, and a late one on a climb the rover eases off
-    # for loses that tick's deceleration credit (4-6 W). 3 W under the cap, not
-    # config/nmpc.yaml's 1 W (the discrete-event missions): 8 of 8 split launches over the
-    # cap with 1 W, 1 of 8 with 3 W (README, "The NMPC tracker").
-    - {name: power_margin_w, value: 3.0}
     - {name: use_sim_time, value: true}
