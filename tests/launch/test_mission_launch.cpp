@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -21,32 +22,28 @@ namespace {
 
 using Env = std::vector<std::pair<std::string, std::string>>;
 
-// The evaluator's time series around its highest measured power, when that is over the cap:
-// a real-time peak that only a CI run showed can be read from the log.
-void print_samples_around_the_peak(const fs::path& csv, double cap_w) {
+// The evaluator's time series around its highest measured power: a real-time peak over the
+// cap that only a CI run showed can then be read from the log.
+void print_samples_around_the_peak(const fs::path& csv) {
   std::ifstream in(csv);
   std::string header;
-  if (!std::getline(in, header)) return;
+  std::getline(in, header);
+  const size_t at = header.find("measured_power_w");
+  if (at == std::string::npos) {
+    std::printf("no measured_power_w column in %s\n", csv.c_str());
+    return;
+  }
+  const auto column = size_t(std::count(header.begin(), header.begin() + long(at), ','));
   std::vector<std::string> rows;
-  size_t column = 0, peak_row = 0;
+  size_t peak_row = 0;
   double peak_w = -1;
-  {
-    std::stringstream names(header);
-    std::string name;
-    for (size_t i = 0; std::getline(names, name, ','); ++i) {
-      if (name == "measured_power_w") column = i;
-    }
-  }
-  for (std::string row; std::getline(in, row);) {
-    std::stringstream fields(row);
-    std::string field;
-    for (size_t i = 0; i <= column && std::getline(fields, field, ','); ++i) {
-    }
-    const double w = std::strtod(field.c_str(), nullptr);
+  for (std::string row; std::getline(in, row); rows.push_back(row)) {
+    std::istringstream fields(row);
+    std::string value;
+    for (size_t i = 0; i <= column; ++i) std::getline(fields, value, ',');
+    const double w = std::strtod(value.c_str(), nullptr);
     if (w > peak_w) peak_w = w, peak_row = rows.size();
-    rows.push_back(row);
   }
-  if (!(peak_w > cap_w)) return;
   std::printf("samples around the peak (%.1f W), from %s:\n%s\n", peak_w, csv.c_str(), header.c_str());
   for (size_t i = peak_row > 30 ? peak_row - 30 : 0; i < std::min(rows.size(), peak_row + 10); ++i) {
     std::printf("%s\n", rows[i].c_str());
@@ -75,7 +72,9 @@ YAML::Node run_launched(const std::string& launch_file, const std::vector<std::s
   }
   std::printf("%s: %s\n", launch_file.c_str(), output.substr(json).c_str());  // the measured figures, in the log
   const YAML::Node run = YAML::Load(output.substr(json));
-  if (run.IsMap()) print_samples_around_the_peak(out / "energy.csv", run["power_limit_w"].as<double>());
+  if (run.IsMap() && run["p_tmax_w"].as<double>() > run["power_limit_w"].as<double>()) {
+    print_samples_around_the_peak(out / "energy.csv");
+  }
   fs::remove_all(out);
   if (run.IsMap() && !run["reached_goal"].as<bool>()) {
     // What the components said (their warnings: no plan, late solves): why the run ended so.

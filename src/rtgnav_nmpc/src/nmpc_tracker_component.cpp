@@ -249,7 +249,6 @@ class NmpcTrackerComponent : public Node {
       source = Tracking::SOURCE_SAFE_STOP;
     } else {
       const OdometryPose here = odometry_pose(*odom_);
-      const nmpc::TerrainAngles angles = here.angles;  // the terrain under the rover, along the horizon too
       // The wheels' speed now, from odometry of this control period only (an older one says
       // nothing of a ramp under way now).
       const double odom_age_s = (now() - Time(odom_->header().stamp())).seconds();
@@ -257,6 +256,7 @@ class NmpcTrackerComponent : public Node {
           odom_age_s <= controller_->config().nmpc.dt_s
               ? nmpc::wheel_speed_now(odom_->twist().twist().linear().x(), wheel_rate_m_s2_, odom_age_s, commanded_body_m_s_)
               : std::nan("");
+      const nmpc::TerrainAngles angles = here.angles;  // the terrain under the rover, along the horizon too
       out = controller_->step(here.pose, *reference_, (now() - start_).seconds(),
                               [angles](const Eigen::Vector3d&) { return angles; }, wheel_speed_m_s);
       source = out.source == nmpc::CommandSource::Solved     ? Tracking::SOURCE_SOLVED
