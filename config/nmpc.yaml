@@ -11,7 +11,7 @@ nmpc_tracker:
     cold_deadline_s: 0.045        # a solve without one (after a stop; several times slower): past this, brake
     max_failures: 3               # fallbacks in a row before braking to a stop
     speed_lag_threshold_m_s: 0.0005 # wheels (odometry) this far below the last command (it came late): solve from their speed; a fallback takes its solved change from it
-    power_margin_w: 1.0           # power_aware: the power rows aim this far under the cap (real time: 3.0, nmpc_real_time.yaml)
+    power_margin_w: 1.0           # power_aware: the power rows aim this far under the cap (real time: 5.0, nmpc_real_time.yaml)
     power_bias_time_constant_s: 0.05 # power_aware: the bias (measured - model, every /power/measured sample) filtered with this time constant
     stale_trajectory_s: 1.0       # refuse a /trajectory that ended more than this before it arrived
     power_status_timeout_s: 1.0   # no /power/status this long (power_budget gone): the configured nominal cap

@@ -2,8 +2,9 @@
 # (mission_composed, mission_ground_side); the discrete-event missions use nmpc.yaml alone.
 nmpc_tracker:
   ros__parameters:
-    # Commands land late at times in real time, and a late one on a climb the rover eases
-    # off for loses that tick's deceleration credit (4-6 W): the rows aim 3 W under the cap,
-    # not 1 W. Split launches of mission_saddle: 8 of 8 over the cap with 1 W, 1 of 8 with 3 W
-    # (README, "The NMPC tracker").
-    power_margin_w: 3.0
+    # Commands land a tick or two late at times in real time, and a late one on a climb the
+    # rover eases off for loses that tick's deceleration credit (4-10 W): the rows aim 5 W
+    # under the cap, not 1 W. Split launches of mission_saddle, alternated: 8 of 10 within
+    # the cap with 5 W (at most 200.15 W), 4 of 10 with 3 W (at most 204.3 W), 0 of 8 with
+    # 1 W (docs/nmpc_real_time.md).
+    power_margin_w: 5.0

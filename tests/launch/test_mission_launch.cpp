@@ -97,9 +97,9 @@ void expect_energy_mission(const YAML::Node& run) {
   EXPECT_LE(run["p_pmax_w"].as<double>(), 1.015 * cap_w);
   EXPECT_GE(run["p_pmax_w"].as<double>(), 0.85 * cap_w);
   // The rover itself: in real time on two cores control steps come late; since fallbacks
-  // take their change from the wheels' speed and the launch files' NMPC rows keep 3 W under
-  // the cap, 197.5-202.6 W were seen unloaded here (200.9-215.2 W before; README, "The NMPC
-  // tracker"): only a bound against breakage.
+  // take their change from the wheels' speed and the launch files' NMPC rows keep 5 W under
+  // the cap, 197.7-200.15 W were seen in 10 split launches here (200.9-215.2 W before the
+  // first; docs/nmpc_real_time.md), but a CI run once 231.9 W: only a bound against breakage.
   EXPECT_LE(run["p_tmax_w"].as<double>(), 1.3 * cap_w);
   EXPECT_LT(run["e_y_rms_m"].as<double>(), 0.15);  // 0.001-0.108 m seen in real time
 }

@@ -43,7 +43,7 @@ struct ControllerConfig {
   // The bias is an exponential mean of measured - model samples with this time constant: a
   // patch of ground that resists more is learnt within 0.15 s (samples at 100 Hz; a sensor's
   // noise sigma leaves sqrt(dt / 2 tau) sigma = 0.32 sigma in it). Chosen on lunar_paper's
-  // terrain with 11 seeds (README, "The NMPC tracker"): 0.05 s kept the rover within the cap
+  // terrain with 11 seeds (docs/nmpc_real_time.md): 0.05 s kept the rover within the cap
   // on all, 0.1 s (and the 10 Hz /power/status bias before) not.
   double power_bias_time_constant_s = 0.05;
   // The wheels this far below the last command (the body speed odometry measured): a command
