@@ -411,29 +411,19 @@ void Context::subscribe_clock() {
 }
 
 void Context::shutdown(const std::string& reason) {
-  std::vector<std::function<void()>> callbacks;
   {
     std::lock_guard<std::mutex> lock(shutdown_mutex_);
     if (shut_down_.exchange(true)) return;
     shutdown_reason_ = reason;
-    for (auto& entry : shutdown_callbacks_) callbacks.push_back(entry.second);
   }
-  for (auto& callback : callbacks) callback();
+  shutdown_callbacks_.call_all();
 }
 
 size_t Context::add_shutdown_callback(std::function<void()> callback) {
-  std::lock_guard<std::mutex> lock(shutdown_mutex_);
-  shutdown_callbacks_.emplace_back(next_shutdown_callback_id_, std::move(callback));
-  return next_shutdown_callback_id_++;
+  return shutdown_callbacks_.add(std::move(callback));
 }
 
-void Context::remove_shutdown_callback(size_t id) {
-  std::lock_guard<std::mutex> lock(shutdown_mutex_);
-  shutdown_callbacks_.erase(
-      std::remove_if(shutdown_callbacks_.begin(), shutdown_callbacks_.end(),
-                     [id](const auto& entry) { return entry.first == id; }),
-      shutdown_callbacks_.end());
-}
+void Context::remove_shutdown_callback(size_t id) { shutdown_callbacks_.remove(id); }
 
 std::shared_ptr<Context> default_context() {
   // The one process-wide context, as rclcpp's default context.

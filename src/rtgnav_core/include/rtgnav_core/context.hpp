@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "rtgnav_core/callback_list.hpp"
 #include "rtgnav_core/intra_process.hpp"
 #include "rtgnav_core/logger.hpp"
 #include "rtgnav_core/refusing_malformed.hpp"
@@ -111,6 +112,7 @@ class Context : public std::enable_shared_from_this<Context> {
   bool ok() const { return !shut_down_.load(); }
   const std::string& shutdown_reason() const { return shutdown_reason_; }
   size_t add_shutdown_callback(std::function<void()> callback);
+  // Once it returns, that callback is not running (on the thread that shuts down) and will not run.
   void remove_shutdown_callback(size_t id);
 
   // Counts every sample serialized to DDS by this context's publishers (tests assert the
@@ -147,9 +149,8 @@ class Context : public std::enable_shared_from_this<Context> {
   std::unique_ptr<GraphCache> graph_;
   std::atomic<bool> shut_down_{false};
   std::string shutdown_reason_;
-  std::mutex shutdown_mutex_;
-  std::vector<std::pair<size_t, std::function<void()>>> shutdown_callbacks_;
-  size_t next_shutdown_callback_id_ = 0;
+  std::mutex shutdown_mutex_;  // the reason, written once
+  CallbackList shutdown_callbacks_;
 };
 
 // ROS_DOMAIN_ID (0..232), 0 when unset; a ContextError naming the value otherwise.

@@ -4,9 +4,8 @@
 
 #include <atomic>
 #include <functional>
-#include <mutex>
-#include <vector>
 
+#include "rtgnav_core/callback_list.hpp"
 #include "rtgnav_core/time.hpp"
 
 namespace rtgnav {
@@ -24,16 +23,15 @@ class TimeSource {
   bool driven_by_executor() const { return driven_by_executor_; }
 
   using Listener = std::function<void()>;
-  size_t add_listener(Listener listener);
-  void remove_listener(size_t id);
+  size_t add_listener(Listener listener) { return listeners_.add(std::move(listener)); }
+  // Once it returns, that listener is not running and will not run again.
+  void remove_listener(size_t id) { listeners_.remove(id); }
 
  private:
   std::atomic<int64_t> sim_time_ns_{0};
   std::atomic<bool> received_{false};
   std::atomic<bool> driven_by_executor_{false};
-  std::mutex listeners_mutex_;
-  std::vector<std::pair<size_t, Listener>> listeners_;
-  size_t next_listener_id_ = 0;
+  CallbackList listeners_;
 };
 
 }  // namespace rtgnav
