@@ -47,6 +47,10 @@ if [ "$RTGNAV_SANITIZE" = thread ]; then
   # reports every OpenMP loop's results read after the loop as a race (the planner's
   # samples, the lidar's rays). One OpenMP thread: the loops run on the caller's thread.
   export OMP_NUM_THREADS=1
+  # Fast DDS's timed mutexes, which the runtime does not see locked by itself: an
+  # uninstrumented pthread_mutex_clocklock that tells it (tests/sanitizers/tsan_clocklock.c).
+  gcc -shared -fPIC -O2 -o "build_sanitize_$name/tsan_clocklock.so" tests/sanitizers/tsan_clocklock.c -ldl
+  export LD_PRELOAD="$rtgnav_root/build_sanitize_$name/tsan_clocklock.so${LD_PRELOAD:+:$LD_PRELOAD}"
 fi
 rm -rf "build_sanitize_$name"/*/Testing "build_sanitize_$name"/*/test_results
 set +e
