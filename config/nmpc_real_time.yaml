@@ -3,7 +3,7 @@
 nmpc_tracker:
   ros__parameters:
     # Commands land a tick or two late at times in real time, and a late one on a climb the
-    # rover eases off for loses that tick's deceleration credit (4-10 W): the rows aim 5 W
+    # rover eases off for loses that tick's deceleration credit (4-12 W): the rows aim 5 W
     # under the cap, not 1 W. Split launches of mission_saddle, alternated: 8 of 10 within
     # the cap with 5 W (at most 200.15 W), 4 of 10 with 3 W (at most 204.3 W), 0 of 8 with
     # 1 W (docs/nmpc_real_time.md).

@@ -24,15 +24,19 @@
 
 typedef int (*ClockLock)(pthread_mutex_t*, clockid_t, const struct timespec*);
 
-int pthread_mutex_clocklock(pthread_mutex_t* mutex, clockid_t clock, const struct timespec* abstime) {
-  static ClockLock glibc_clocklock;
+// Looked up once, at load, before any thread can lock (a lazy lookup on the first call was
+// written by whichever threads got there first: a race of its own).
+static ClockLock glibc_clocklock;
+
+__attribute__((constructor)) static void find_glibc_clocklock(void) {
+  glibc_clocklock = (ClockLock)dlsym(RTLD_NEXT, "pthread_mutex_clocklock");
   if (!glibc_clocklock) {
-    glibc_clocklock = (ClockLock)dlsym(RTLD_NEXT, "pthread_mutex_clocklock");
-    if (!glibc_clocklock) {
-      fprintf(stderr, "tsan_clocklock: no pthread_mutex_clocklock after this library\n");
-      abort();
-    }
+    fprintf(stderr, "tsan_clocklock: no pthread_mutex_clocklock after this library\n");
+    abort();
   }
+}
+
+int pthread_mutex_clocklock(pthread_mutex_t* mutex, clockid_t clock, const struct timespec* abstime) {
   if (!__tsan_mutex_pre_lock || !__tsan_mutex_post_lock) return glibc_clocklock(mutex, clock, abstime);
   // glibc keeps the type in the mutex's kind (its low bits: PTHREAD_MUTEX_KIND_MASK_NP).
   const unsigned recursive = (mutex->__data.__kind & 3) == PTHREAD_MUTEX_RECURSIVE_NP ? __tsan_mutex_write_reentrant : 0;
