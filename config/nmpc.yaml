@@ -4,7 +4,9 @@ nmpc_tracker:
   ros__parameters:
     mode: paper                   # paper (the paper's NMPC) | power_aware (P_cons <= cap over the horizon, measured bias)
     power_config_file: ""         # a rover.yaml-style file: limits and the power model; empty: the paper's rover
-    control_rate_hz: 20.0         # /cmd_vel rate; also the NMPC's step dt = 1 / rate
+    control_rate_hz: 20.0         # the NMPC's steps (a solve each); its step dt = 1 / rate
+    command_rate_hz: 0.0          # /cmd_vel rate: 0, one command per step; >= control_rate_hz, streamed from the last step's plan between steps (real time: nmpc_real_time.yaml)
+    command_lead_s: 0.04          # streamed: each command the plan's speed this far on: the wheels' 50 ms ramp to a command, less terrain_sim's 10 ms step (a streamed command reaches it before its next step, which ramps from the step before)
     prediction_horizon: 20        # N_p steps (1 s at 20 Hz)
     control_horizon: 10           # N_c <= N_p; inputs held after N_c
     deadline_s: 0.025             # a solve past this falls back to the last good solution

@@ -8,3 +8,9 @@ nmpc_tracker:
     # the cap with 5 W (at most 200.15 W), 4 of 10 with 3 W (at most 204.3 W), 0 of 8 with
     # 1 W (docs/nmpc_real_time.md).
     power_margin_w: 5.0
+    # And the commands streamed at 100 Hz from each step's plan (command_lead_s in nmpc.yaml),
+    # so that a step that comes late leaves the wheels on the plan, not holding the last
+    # command's speed without its deceleration's credit. Split launches of mission_saddle,
+    # alternated with one command per step: at most 197.0 W over 7 launches against 195.9-
+    # 200.8 W over 6 (docs/nmpc_real_time.md, "Commands streamed from the plan").
+    command_rate_hz: 100.0

@@ -99,6 +99,7 @@ ControlOutput NmpcController::unsolved_command(CommandSource source, const std::
   out.v_body_m_s = out.v_m_s * last_body_scale_.x();
   out.omega_body_rad_s = out.omega_rad_s * last_body_scale_.y();
   out.warning = why;
+  out.plan = CommandProfile(0.0, config_.nmpc.dt_s, last_input_, {});
   return out;
 }
 
@@ -145,6 +146,7 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
     have_solution_ = false;
     turning_to_goal_ = false;
     out.source = CommandSource::Arrived;
+    out.plan = CommandProfile(0.0, dt, last_input_, {});
     return out;
   }
   if (t_s < reference.duration_s()) {
@@ -274,6 +276,7 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
   }
 
   Eigen::Vector2d u;
+  std::vector<Eigen::Vector2d> planned;  // this step's input and the solution's after it
   if (solved) {
     solver_->x = problem.solution();
     solver_->z_lower = problem.solution_z_lower();
@@ -283,6 +286,7 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
     steps_since_solution_ = 0;
     failures_ = 0;
     u = solver_->x.segment<2>(problem.input_index(0, 0));
+    for (int j = 0; j < Nc; ++j) planned.push_back(solver_->x.segment<2>(problem.input_index(j, 0)));
     out.source = CommandSource::Solved;
   } else {
     ++failures_;
@@ -301,10 +305,18 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
     if (inputs.previous_input.x() < solved_before_m_s) {
       u.x() = std::max(c.v_min_m_s, std::min(u.x(), inputs.previous_input.x() + (u.x() - solved_before_m_s)));
     }
+    // The solution's inputs after it, cut by as much.
+    const double cut_m_s = u.x() - solver_->x[problem.input_index(std::min(steps_since_solution_, Nc - 1), 0)];
+    for (int j = std::min(steps_since_solution_, Nc - 1); j < Nc; ++j) {
+      Eigen::Vector2d next = solver_->x.segment<2>(problem.input_index(j, 0));
+      next.x() = std::max(c.v_min_m_s, next.x() + cut_m_s);
+      planned.push_back(next);
+    }
     out.source = CommandSource::Fallback;
     out.warning = why + ": following the last good solution";
   }
   last_input_ = u;
+  out.plan = CommandProfile(0.0, dt, inputs.previous_input, std::move(planned));
   out.v_m_s = u.x();
   out.omega_rad_s = u.y();
   const TerrainAngles here = angles ? angles(pose) : TerrainAngles{};

@@ -8,7 +8,12 @@
 // terrain). The power-aware mode takes the cap from /power/status and learns its power
 // bias from /power/measured (each sample against the odometry of its instant).
 // Each solve starts from the wheels' measured speed when they are still speeding up to the
-// last command (it came late), from that command otherwise.
+// last command (it came late), from that command otherwise. With command_rate_hz set, the
+// commands are streamed at that rate from the last step's plan (nmpc::CommandProfile, timed
+// from when its first command left), each the plan's input command_lead_s on: a step that
+// comes late then leaves the wheels on the plan, where one command per step left them
+// holding the last one's speed (real time: a rover slowing on a climb lost that
+// deceleration's credit, 4-12 W over the cap; docs/nmpc_real_time.md).
 #include <cmath>
 #include <deque>
 #include <memory>
@@ -76,6 +81,13 @@ class NmpcTrackerComponent : public Node {
     config.nmpc.v_max_m_s = limits.v_max_m_s;
     config.nmpc.omega_max_rad_s = limits.omega_max_rad_s;
     config.nmpc.a_max_m_s2 = limits.a_lon_max_m_s2;
+    const double command_rate_hz = declare_parameter<double>("command_rate_hz", 0.0);
+    if (!(command_rate_hz == 0 || command_rate_hz >= rate_hz)) {
+      throw std::invalid_argument("nmpc_tracker: parameter 'command_rate_hz' must be 0 (a command per control step) or >= "
+                                  "control_rate_hz, not " + std::to_string(command_rate_hz));
+    }
+    command_lead_s_ = declare_parameter<double>("command_lead_s", 0.04);
+    if (!(command_lead_s_ >= 0)) throw std::invalid_argument("nmpc_tracker: parameter 'command_lead_s' must be >= 0");
     stale_after_s_ = declare_parameter<double>("stale_trajectory_s", 1.0);
     power_status_ = SilenceWatch(declare_parameter<double>("power_status_timeout_s", 1.0));
     controller_ = std::make_unique<nmpc::NmpcController>(config, power_);
@@ -109,6 +121,9 @@ class NmpcTrackerComponent : public Node {
           });
     }
     timer_ = create_timer(Duration::from_seconds(config.nmpc.dt_s), [this] { control(); });
+    if (command_rate_hz > 0) {
+      stream_timer_ = create_timer(Duration::from_seconds(1.0 / command_rate_hz), [this] { publish_command(false); });
+    }
   }
 
  private:
@@ -232,6 +247,23 @@ class NmpcTrackerComponent : public Node {
                 power_status_.timeout_s(), power_.cap_w());
   }
 
+  // The plan's command for now: its speed command_lead_s on (the wheels' ramp to a command,
+  // less the simulator's step: config/nmpc.yaml), in the body frame at the terrain under the
+  // rover now. The stream's tick skips an instant a control step has sent its own at.
+  geometry_msgs::msg::Twist publish_command(bool control_step) {
+    const Time time = now();
+    geometry_msgs::msg::Twist twist;
+    if (!control_step && time == last_command_time_) return twist;
+    last_command_time_ = time;
+    const Eigen::Vector2d u = plan_.at((time - plan_sent_).seconds() + command_lead_s_);
+    const nmpc::TerrainAngles angles = odom_ ? odometry_pose(*odom_).angles : nmpc::TerrainAngles{};
+    twist.linear().x(u.x() / std::cos(angles.pitch_rad));
+    twist.angular().z(u.y() / std::cos(angles.attitude_rad));
+    cmd_publisher_->publish(twist);
+    commanded_body_m_s_ = twist.linear().x();
+    return twist;
+  }
+
   void control() {
     fall_back_to_nominal_cap_when_power_status_stops();
     if (pending_ && now() >= pending_->start) {
@@ -265,11 +297,22 @@ class NmpcTrackerComponent : public Node {
                : out.source == nmpc::CommandSource::TurningToGoal ? Tracking::SOURCE_TURNING_TO_GOAL
                                                              : Tracking::SOURCE_SAFE_STOP;
     }
-    geometry_msgs::msg::Twist twist;
-    twist.linear().x(out.v_body_m_s);
-    twist.angular().z(out.omega_body_rad_s);
-    cmd_publisher_->publish(twist);
-    commanded_body_m_s_ = out.v_body_m_s;
+    if (stream_timer_) {
+      // Timed from now, when its first command leaves (in real time the clock ran on during
+      // the solve), and from where the last plan has taken the wheels if that is slower.
+      const Time sent = now();
+      plan_ = out.plan.starting_no_faster_than(plan_.at((sent - plan_sent_).seconds()).x());
+      plan_sent_ = sent;
+      const geometry_msgs::msg::Twist sent_command = publish_command(true);
+      out.v_body_m_s = sent_command.linear().x();  // ~/status: what was sent
+      out.omega_body_rad_s = sent_command.angular().z();
+    } else {
+      geometry_msgs::msg::Twist twist;
+      twist.linear().x(out.v_body_m_s);
+      twist.angular().z(out.omega_body_rad_s);
+      cmd_publisher_->publish(twist);
+      commanded_body_m_s_ = out.v_body_m_s;
+    }
 
     rtgnav_msgs::msg::TrackingStatus status;
     status.header().stamp(now().to_msg());
@@ -316,13 +359,16 @@ class NmpcTrackerComponent : public Node {
   std::deque<std::pair<Time, double>> samples_awaiting_odometry_;  // power samples (stamp, W) ahead of their odometry
   double wheel_rate_m_s2_ = 0;    // of the wheels' speed, between the last two odometries
   double commanded_body_m_s_ = 0;  // the last /cmd_vel's speed
+  double command_lead_s_ = 0.04;
+  nmpc::CommandProfile plan_;      // the last step's, when streaming
+  Time plan_sent_, last_command_time_;  // when its first command left
   std::shared_ptr<Publisher<geometry_msgs::msg::Twist>> cmd_publisher_;
   std::shared_ptr<Publisher<rtgnav_msgs::msg::TrackingStatus>> status_publisher_;
   std::shared_ptr<Subscription<rtgnav_msgs::msg::SplineTrajectory>> trajectory_subscription_;
   std::shared_ptr<Subscription<nav_msgs::msg::Odometry>> odom_subscription_;
   std::shared_ptr<Subscription<rtgnav_msgs::msg::PowerStatus>> power_subscription_;
   std::shared_ptr<Subscription<rtgnav_msgs::msg::PowerSample>> measured_power_subscription_;
-  std::shared_ptr<Timer> timer_;
+  std::shared_ptr<Timer> timer_, stream_timer_;
 };
 
 }  // namespace rtgnav_nmpc

@@ -226,7 +226,13 @@ TEST(NmpcController, FallsBackThenStopsAndRefusesBadInput) {
   double t = 0;
   auto step = [&] {
     const auto& s = rover.state();
+    const Eigen::Vector2d before = controller.last_input();
     const nmpc::ControlOutput out = controller.step({s.x_m, s.y_m, s.psi_rad}, eight, t, nmpc::angles_on(mapper));
+    // Its plan (what nmpc_tracker streams between steps): from the input before to this
+    // step's at its end; a braking stop's command held.
+    const Eigen::Vector2d input(out.v_m_s, out.omega_rad_s);
+    EXPECT_LT((out.plan.at(config.nmpc.dt_s) - input).norm(), 1e-12);
+    EXPECT_LT((out.plan.at(0.0) - (out.source == nmpc::CommandSource::SafeStop ? input : before)).norm(), 1e-12);
     rover.command(out.v_body_m_s, out.omega_body_rad_s, rover.time_s());
     rover.step_to(rover.time_s() + config.nmpc.dt_s);
     t += config.nmpc.dt_s;
@@ -425,4 +431,82 @@ TEST(NmpcController, TheWheelsSpeedNowCarriesTheOdometryOnToTheCommandNotPastIt)
   EXPECT_DOUBLE_EQ(nmpc::wheel_speed_now(0.30, -0.5, 0.5, 0.20), 0.20);
   EXPECT_DOUBLE_EQ(nmpc::wheel_speed_now(0.30, 0.0, 0.02, 0.40), 0.30);
   EXPECT_DOUBLE_EQ(nmpc::wheel_speed_now(0.30, -0.5, 0.02, 0.40), 0.30) << "a rate away from the command: not carried on";
+}
+
+namespace {
+
+// A climb that steepens, pitch atan(0.05 x) from x = 0 (21.8 deg at the goal, x = 8): the
+// plan eases off as the slope grows, and the power rows count each step's deceleration as
+// credit. The loop as in real time: the rover stepped at the simulator's 100 Hz with its
+// 50 ms command ramp, every third step's command landing two ticks (20 ms) late. One
+// command per step (`streamed` false) leaves the wheels at the last command's speed for
+// those ticks, without the credit: 204.3 W (201.2 W one tick late, 198.1 W on time).
+// Streamed from the last step's plan (`CommandProfile`, the speed 50 ms on at each tick, as
+// nmpc_tracker's command_rate_hz does) they follow the plan: 198.1 W, one to three ticks late.
+double peak_on_a_steepening_climb_with_late_steps(bool streamed) {
+  terrain::TerrainGrid map = terrain::TerrainGrid::covering({-25, -25}, {50, 50}, 0.1);
+  map.add_layer("traversability", 1.0f);
+  for (size_t row = 0; row < map.rows(); ++row) {
+    for (size_t col = 0; col < map.cols(); ++col) {
+      map.height_at_node(col, row) = float(0.025 * std::pow(std::max(map.node_position(col, row).x(), 0.0), 2));
+    }
+  }
+  const terrain::SurfaceMapper mapper(map);
+  const power::PowerConfig power;
+  planner::PlanRequest request;
+  request.start_pose = {-10, 0, 0};
+  request.goal_pose = {8, 0, 0};
+  const planner::Plan plan = planner::plan_trajectory(map, mapper, power, request, planner::PlannerMode::Energy);
+  const nmpc::SplineReference reference(plan.trajectory);
+  nmpc::ControllerConfig config = generous_deadline();
+  config.nmpc.power_aware = true;
+  nmpc::NmpcController controller(config, power);
+  controller.set_power_limit(plan.power_limit_w);
+  const double dt = config.nmpc.dt_s, tick = 0.01, lead_s = 0.05;  // lead: the kinematics' command ramp
+  sim::KinematicsLimits limits;
+  const nmpc::ReferencePoint start = reference.at(0);
+  sim::RoverKinematics rover(mapper, limits, start.pose.x(), start.pose.y(), start.pose.z());
+  double peak_w = 0, peak_x_m = 0;
+  nmpc::CommandProfile profile;
+  double profile_sent_s = 0;  // when its first command left
+  const int steps = int((reference.duration_s() + 2.0) / dt);
+  for (int k = 0; k < steps; ++k) {
+    const auto& s = rover.state();
+    const double t = k * dt;
+    controller.add_power_measurement(power::motion_power(power.rover, rover.motion_state()).consumed.value_w,
+                                     rover.motion_state(), rover.time_s());
+    const nmpc::ControlOutput out =
+        controller.step({s.x_m, s.y_m, s.psi_rad}, reference, t, nmpc::angles_on(mapper), s.v_body_m_s);
+    const int late_ticks = k % 3 == 1 ? 2 : 0;
+    for (int i = 0; i < 5; ++i) {
+      if (i == late_ticks) {
+        profile = out.plan.starting_no_faster_than(profile.at(rover.time_s() - profile_sent_s).x());  // as nmpc_tracker
+        profile_sent_s = rover.time_s();
+        if (!streamed) rover.command(out.v_body_m_s, out.omega_body_rad_s, rover.time_s());
+      }
+      if (streamed) {
+        const Eigen::Vector2d u = profile.at(rover.time_s() - profile_sent_s + lead_s);
+        const auto& surface = rover.state().surface;
+        rover.command(u.x() / std::cos(surface.pitch_rad), u.y() / std::cos(surface.attitude_rad), rover.time_s());
+      }
+      rover.step_to(t + (i + 1) * tick);
+      const double power_w = power::motion_power(power.rover, rover.motion_state()).consumed.value_w;
+      if (power_w > peak_w) peak_x_m = rover.state().x_m;
+      peak_w = std::max(peak_w, power_w);
+    }
+  }
+  const double distance_m = std::hypot(rover.state().x_m - request.goal_pose.x(), rover.state().y_m - request.goal_pose.y());
+  std::printf("steepening climb, every third step two ticks late, %s: peak %.2f W at x = %.2f m of %.2f W, %.3f m from the goal\n",
+              streamed ? "streamed from the plan" : "one command per step", peak_w, peak_x_m, plan.power_limit_w,
+              distance_m);
+  EXPECT_LT(distance_m, 0.1);
+  return peak_w;
+}
+
+}  // namespace
+
+TEST(NmpcClosedLoop, PowerAwareCommandsStreamedFromThePlanHoldTheCapWhenStepsComeLateOnASteepeningClimb) {
+  const double cap_w = power::PowerConfig{}.cap_w();
+  EXPECT_GT(peak_on_a_steepening_climb_with_late_steps(false), cap_w) << "the cause: a late step holds the speed";
+  EXPECT_LE(peak_on_a_steepening_climb_with_late_steps(true), cap_w);
 }

@@ -1,6 +1,7 @@
 // nmpc_tracker in isolation: fake /trajectory and /odom in; /cmd_vel and ~/status out.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -255,6 +256,57 @@ TEST(NmpcTrackerComponent, SolvesFromTheWheelsSpeedWhileTheyLagItsCommands) {
   EXPECT_GT(from_the_wheels, 0.5 * a_dt) << "it does ask to speed up";
   EXPECT_LE(from_the_wheels, a_dt + 1e-6);  // the controller's own bound check
   EXPECT_GT(commands_with_the_wheels_held(1e9), 3 * a_dt);
+}
+
+// With command_rate_hz, /cmd_vel comes at that rate from each step's plan: at a control step
+// its own command (the plan's input at the step's end, command_lead_s = one step on), and
+// between steps the plan's speed 50 ms on, a ramp from one step's command to the next.
+TEST(NmpcTrackerComponent, StreamsCommandsFromEachStepsPlanBetweenSteps) {
+  auto options = untimed();
+  options.parameters.emplace_back("command_rate_hz", 100.0);
+  options.parameters.emplace_back("command_lead_s", 0.05);  // one step on: a step's command is its own input
+  ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", options);
+  auto& cmd = fixture.record<geometry_msgs::msg::Twist>("/cmd_vel");
+  auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
+  fixture.publish("/odom", at(0, 0), rtgnav::SensorDataQoS());
+  fixture.publish("/trajectory", straight(fixture.now(), 5), rtgnav::TransientLocalQoS(1));
+  fixture.advance(2s);
+  ASSERT_TRUE(status.wait_for(40, 1s));
+  ASSERT_TRUE(cmd.wait_for(5 * 40, 1s)) << cmd.count() << " commands";
+  EXPECT_EQ(status.last()->source(), Tracking::SOURCE_SOLVED) << status.last()->warning();
+  std::vector<double> speeds;
+  for (const auto& twist : cmd.all()) speeds.push_back(twist->linear().x());
+  // Each step's own command is in the stream, the next step's five commands on. The four
+  // between come from the first step's plan, on towards its next input: each moves on from
+  // the one before (speeding up from rest, not holding), within the rate limit (0.5 m/s^2
+  // over 10 ms, within the controller's own tolerance). A new plan may turn away from the
+  // last one's next input: no rate limit across a step's own command.
+  size_t found = 0, moving_on = 0, within_rate = 0;
+  for (size_t i = 1; i < status.count(); ++i) {
+    const double a = status.all()[i - 1]->commanded_speed_m_s(), b = status.all()[i]->commanded_speed_m_s();
+    const auto at_a = std::find(speeds.begin(), speeds.end(), a), at_b = std::find(speeds.begin(), speeds.end(), b);
+    if (at_a == speeds.end() || at_b == speeds.end() || at_b - at_a != 5) continue;
+    ++found;
+    for (auto it = at_a + 1; it != at_b; ++it) {
+      moving_on += *it > *(it - 1);
+      within_rate += *it - *(it - 1) <= 0.5 * 0.01 + 1e-6;
+    }
+  }
+  EXPECT_GE(found, status.count() - 3) << "the steps' commands, five apart in the stream";
+  EXPECT_EQ(moving_on, 4 * found);
+  EXPECT_EQ(within_rate, 4 * found);
+  EXPECT_GT(speeds.back(), 0.1) << "under way";
+}
+
+TEST(NmpcTrackerComponent, RefusesAStreamSlowerThanItsControlSteps) {
+  auto options = untimed();
+  options.parameters.emplace_back("command_rate_hz", 10.0);
+  try {
+    ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", options);
+    ADD_FAILURE() << "accepted command_rate_hz 10 with control_rate_hz 20";
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find("command_rate_hz"), std::string::npos) << error.what();
+  }
 }
 
 }  // namespace

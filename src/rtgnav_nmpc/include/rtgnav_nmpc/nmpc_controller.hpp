@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "rtgnav_nmpc/command_profile.hpp"
 #include "rtgnav_nmpc/nmpc_problem.hpp"
 #include "rtgnav_nmpc/tracking_reference.hpp"
 #include "rtgnav_terrain/surface_pose.hpp"
@@ -79,6 +80,9 @@ struct ControlOutput {
   double speed_error_m_s = 0;                   // previous commanded speed - reference speed now
   std::string warning;                          // why this step did not solve normally
   bool from_measured_speed = false;             // solved (or a fallback's change taken) from the measured speed: the wheels lagged the last command
+  // The projected inputs as planned from this step's start (t = 0): from U_-1 to this step's
+  // input at dt, then the solution's next inputs; a command no solve made is held.
+  CommandProfile plan;
 };
 
 class NmpcController {

@@ -1,0 +1,36 @@
+// The inputs a control step plans ahead, as a function of time: from the input the step
+// was solved from (U_-1, at the step's start) linearly to each planned input, reached at
+// the end of its step (the wheels ramp from one command to the next), held after the
+// last. Between solves the tracker streams commands from it, so that a solve that comes
+// late leaves the wheels following the plan instead of holding the last command's speed.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace rtgnav::nmpc {
+
+class CommandProfile {
+ public:
+  CommandProfile() = default;  // zero, always
+  // `planned[j]` is reached at start_s + (j + 1) step_s; empty `planned`: `from` held.
+  CommandProfile(double start_s, double step_s, const Eigen::Vector2d& from, std::vector<Eigen::Vector2d> planned);
+
+  // (v, omega) at t_s: `from` before the start, the last planned input after the end.
+  Eigen::Vector2d at(double t_s) const;
+
+  // This plan lowered, every speed by as much as `speed_m_s` is below its start (not
+  // raised): its accelerations from where the wheels are, when a late solve finds them
+  // further on a slowdown than it was solved from. Ramping from its start instead, or timed
+  // from its step to catch up, they sped up harder than planned (real time: 0.40-0.45
+  // against 0.36 m/s^2 planned, 205.6 W).
+  CommandProfile starting_no_faster_than(double speed_m_s) const;
+
+ private:
+  double start_s_ = 0, step_s_ = 1;
+  Eigen::Vector2d from_ = Eigen::Vector2d::Zero();
+  std::vector<Eigen::Vector2d> planned_;
+};
+
+}  // namespace rtgnav::nmpc
