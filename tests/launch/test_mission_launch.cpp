@@ -96,11 +96,13 @@ void expect_energy_mission(const YAML::Node& run) {
   // (README). Within 1.5 % of the cap, and near it: the cap binds on the climb.
   EXPECT_LE(run["p_pmax_w"].as<double>(), 1.015 * cap_w);
   EXPECT_GE(run["p_pmax_w"].as<double>(), 0.85 * cap_w);
-  // The rover itself: in real time on two cores control steps come late; since fallbacks
-  // take their change from the wheels' speed and the launch files' NMPC rows keep 5 W under
-  // the cap, 197.7-200.15 W were seen in 10 split launches here (200.9-215.2 W before the
-  // first; docs/nmpc_real_time.md), but a CI run once 231.9 W: only a bound against breakage.
-  EXPECT_LE(run["p_tmax_w"].as<double>(), 1.3 * cap_w);
+  // The rover itself: in real time on two cores control steps come late. With the launch
+  // files' NMPC rows 5 W under the cap and the commands streamed from each step's plan,
+  // 194.9-199.5 W in the 15 launches here (7 split, this test's four, test_faults' four);
+  // without the stream 195.9-202.1 W the same day, and CI runs before drew 201-232 W at
+  // times (docs/nmpc_real_time.md). A bound against breakage, not the cap: how often real
+  // time goes over it is measured, not asserted (README, "In real time").
+  EXPECT_LE(run["p_tmax_w"].as<double>(), 1.05 * cap_w);
   EXPECT_LT(run["e_y_rms_m"].as<double>(), 0.15);  // 0.001-0.108 m seen in real time
 }
 
