@@ -30,4 +30,10 @@ CommandProfile CommandProfile::starting_no_faster_than(double speed_m_s) const {
   return lowered;
 }
 
+void CommandStream::take(const CommandProfile& plan, double now_s) {
+  plan_ = taken_ ? plan.starting_no_faster_than(plan_.at(now_s - sent_s_).x()) : plan;
+  sent_s_ = now_s;
+  taken_ = true;
+}
+
 }  // namespace rtgnav::nmpc

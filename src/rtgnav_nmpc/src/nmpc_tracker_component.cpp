@@ -86,8 +86,9 @@ class NmpcTrackerComponent : public Node {
       throw std::invalid_argument("nmpc_tracker: parameter 'command_rate_hz' must be 0 (a command per control step) or >= "
                                   "control_rate_hz, not " + std::to_string(command_rate_hz));
     }
-    command_lead_s_ = declare_parameter<double>("command_lead_s", 0.04);
-    if (!(command_lead_s_ >= 0)) throw std::invalid_argument("nmpc_tracker: parameter 'command_lead_s' must be >= 0");
+    const double command_lead_s = declare_parameter<double>("command_lead_s", 0.04);
+    if (!(command_lead_s >= 0)) throw std::invalid_argument("nmpc_tracker: parameter 'command_lead_s' must be >= 0");
+    stream_ = nmpc::CommandStream(command_lead_s);
     stale_after_s_ = declare_parameter<double>("stale_trajectory_s", 1.0);
     power_status_ = SilenceWatch(declare_parameter<double>("power_status_timeout_s", 1.0));
     controller_ = std::make_unique<nmpc::NmpcController>(config, power_);
@@ -255,7 +256,7 @@ class NmpcTrackerComponent : public Node {
     geometry_msgs::msg::Twist twist;
     if (!control_step && time == last_command_time_) return twist;
     last_command_time_ = time;
-    const Eigen::Vector2d u = plan_.at((time - plan_sent_).seconds() + command_lead_s_);
+    const Eigen::Vector2d u = stream_.command_at(time.seconds());
     const nmpc::TerrainAngles angles = odom_ ? odometry_pose(*odom_).angles : nmpc::TerrainAngles{};
     twist.linear().x(u.x() / std::cos(angles.pitch_rad));
     twist.angular().z(u.y() / std::cos(angles.attitude_rad));
@@ -298,11 +299,7 @@ class NmpcTrackerComponent : public Node {
                                                              : Tracking::SOURCE_SAFE_STOP;
     }
     if (stream_timer_) {
-      // Timed from now, when its first command leaves (in real time the clock ran on during
-      // the solve), and from where the last plan has taken the wheels if that is slower.
-      const Time sent = now();
-      plan_ = out.plan.starting_no_faster_than(plan_.at((sent - plan_sent_).seconds()).x());
-      plan_sent_ = sent;
+      stream_.take(out.plan, now().seconds());
       const geometry_msgs::msg::Twist sent_command = publish_command(true);
       out.v_body_m_s = sent_command.linear().x();  // ~/status: what was sent
       out.omega_body_rad_s = sent_command.angular().z();
@@ -359,9 +356,8 @@ class NmpcTrackerComponent : public Node {
   std::deque<std::pair<Time, double>> samples_awaiting_odometry_;  // power samples (stamp, W) ahead of their odometry
   double wheel_rate_m_s2_ = 0;    // of the wheels' speed, between the last two odometries
   double commanded_body_m_s_ = 0;  // the last /cmd_vel's speed
-  double command_lead_s_ = 0.04;
-  nmpc::CommandProfile plan_;      // the last step's, when streaming
-  Time plan_sent_, last_command_time_;  // when its first command left
+  nmpc::CommandStream stream_{0.04};  // the steps' plans, when streaming
+  Time last_command_time_;
   std::shared_ptr<Publisher<geometry_msgs::msg::Twist>> cmd_publisher_;
   std::shared_ptr<Publisher<rtgnav_msgs::msg::TrackingStatus>> status_publisher_;
   std::shared_ptr<Subscription<rtgnav_msgs::msg::SplineTrajectory>> trajectory_subscription_;

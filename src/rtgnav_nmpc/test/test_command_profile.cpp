@@ -40,3 +40,17 @@ TEST(CommandProfile, StartingNoFasterThanTheWheelsLowersTheWholePlan) {
   EXPECT_NEAR(lowered.at(0.075).y(), 0.25, 1e-12);
   EXPECT_NEAR(down.starting_no_faster_than(0.51).at(0.1).x(), 0.46, 1e-12);
 }
+
+// A stream with a 40 ms lead. Plan 1, taken at 1.0 s: 0.50 -> 0.48 (1.05 s) -> 0.46 (1.10 s);
+// at 1.0 s it asks for 0.484 (40 ms on). Plan 2, taken late at 1.075 s, was solved from
+// 0.48 towards 0.47; plan 1 has taken the wheels to 0.47 by then, so plan 2 is lowered by
+// 0.01 and timed from 1.075 s: 0.47 -> 0.46 at 1.125 s, and the command 40 ms on is 0.462.
+TEST(CommandStream, TimesEachPlanFromWhenItIsTakenLoweredToWhereTheLastTookTheWheels) {
+  rtgnav::nmpc::CommandStream stream(0.04);
+  EXPECT_EQ(stream.command_at(0.5), Eigen::Vector2d::Zero()) << "nothing planned yet: still";
+  stream.take(CommandProfile(0.0, 0.05, {0.50, 0.0}, {{0.48, 0.0}, {0.46, 0.0}}), 1.0);
+  EXPECT_NEAR(stream.command_at(1.0).x(), 0.484, 1e-12);
+  stream.take(CommandProfile(0.0, 0.05, {0.48, 0.0}, {{0.47, 0.0}}), 1.075);
+  EXPECT_NEAR(stream.command_at(1.075).x(), 0.462, 1e-12);
+  EXPECT_NEAR(stream.command_at(2.0).x(), 0.46, 1e-12) << "its last input held";
+}

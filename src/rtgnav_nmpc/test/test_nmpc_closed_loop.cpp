@@ -467,8 +467,7 @@ double peak_on_a_steepening_climb_with_late_steps(bool streamed) {
   const nmpc::ReferencePoint start = reference.at(0);
   sim::RoverKinematics rover(mapper, limits, start.pose.x(), start.pose.y(), start.pose.z());
   double peak_w = 0, peak_x_m = 0;
-  nmpc::CommandProfile profile;
-  double profile_sent_s = 0;  // when its first command left
+  nmpc::CommandStream stream(lead_s);  // as nmpc_tracker's
   const int steps = int((reference.duration_s() + 2.0) / dt);
   for (int k = 0; k < steps; ++k) {
     const auto& s = rover.state();
@@ -480,12 +479,11 @@ double peak_on_a_steepening_climb_with_late_steps(bool streamed) {
     const int late_ticks = k % 3 == 1 ? 2 : 0;
     for (int i = 0; i < 5; ++i) {
       if (i == late_ticks) {
-        profile = out.plan.starting_no_faster_than(profile.at(rover.time_s() - profile_sent_s).x());  // as nmpc_tracker
-        profile_sent_s = rover.time_s();
+        stream.take(out.plan, rover.time_s());
         if (!streamed) rover.command(out.v_body_m_s, out.omega_body_rad_s, rover.time_s());
       }
       if (streamed) {
-        const Eigen::Vector2d u = profile.at(rover.time_s() - profile_sent_s + lead_s);
+        const Eigen::Vector2d u = stream.command_at(rover.time_s());
         const auto& surface = rover.state().surface;
         rover.command(u.x() / std::cos(surface.pitch_rad), u.y() / std::cos(surface.attitude_rad), rover.time_s());
       }

@@ -33,4 +33,21 @@ class CommandProfile {
   std::vector<Eigen::Vector2d> planned_;
 };
 
+// The commands streamed from the latest plan: each plan timed from when its first command
+// leaves (in real time the clock runs on during a solve: timed from its step, the wheels
+// would catch up), lowered to where the last plan has taken the wheels if that is slower,
+// and each command its input `lead_s` on (the wheels take about that long to reach one).
+class CommandStream {
+ public:
+  explicit CommandStream(double lead_s) : lead_s_(lead_s) {}
+  void take(const CommandProfile& plan, double now_s);
+  Eigen::Vector2d command_at(double now_s) const { return plan_.at(now_s - sent_s_ + lead_s_); }
+
+ private:
+  double lead_s_;
+  CommandProfile plan_;  // zero until the first
+  double sent_s_ = 0;
+  bool taken_ = false;
+};
+
 }  // namespace rtgnav::nmpc
