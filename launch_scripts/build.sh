@@ -28,7 +28,8 @@ if [ -n "${RTGNAV_SANITIZE:-}" ]; then
   cmake_args+=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 $flags"
                "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 $flags"
                "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=$RTGNAV_SANITIZE"
-               "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=$RTGNAV_SANITIZE")
+               "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=$RTGNAV_SANITIZE"
+               "-DRTGNAV_SANITIZE=$RTGNAV_SANITIZE")  # for test timeouts (rtgnav_tools)
   name=${RTGNAV_SANITIZE//,/_}
   colcon_dirs=(--build-base "build_sanitize_$name" --install-base "install_sanitize_$name")
 else

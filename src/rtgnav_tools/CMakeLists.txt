@@ -54,7 +54,14 @@ if(BUILD_TESTING)
   target_compile_definitions(test_mission PRIVATE
     RTGNAV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/scenarios"
     RTGNAV_REPORT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/scripts/rtgnav_report.py")
-  gtest_discover_tests(test_mission DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "ROS_LOCALHOST_ONLY=1" TIMEOUT 600)
+  # Composed missions: the longest, MissionEndToEnd.TheBatteryStaysAboveItsReserve... (123.5 s
+  # of simulated time), takes 72 s here, and ran past 600 s under ThreadSanitizer.
+  set(mission_test_timeout_s 600)
+  if(RTGNAV_SANITIZE STREQUAL "thread")
+    set(mission_test_timeout_s 2400)
+  endif()
+  gtest_discover_tests(test_mission DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "ROS_LOCALHOST_ONLY=1"
+    TIMEOUT ${mission_test_timeout_s})
   # The command runs: a one-scan benchmark exits 0 and prints its JSON.
   add_test(NAME rtgnav_bench_perception_json COMMAND rtgnav bench perception --json --scans 1)
   set_tests_properties(rtgnav_bench_perception_json PROPERTIES
