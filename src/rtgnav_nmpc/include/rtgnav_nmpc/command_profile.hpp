@@ -20,11 +20,10 @@ class CommandProfile {
   // (v, omega) at t_s: `from` before the start, the last planned input after the end.
   Eigen::Vector2d at(double t_s) const;
 
-  // This plan lowered, every speed by as much as `speed_m_s` is below its start (not
+  // This plan lowered, every speed by as much as `speed_m_s` is below its start (never
   // raised): its accelerations from where the wheels are, when a late solve finds them
-  // further on a slowdown than it was solved from. Ramping from its start instead, or timed
-  // from its step to catch up, they sped up harder than planned (real time: 0.40-0.45
-  // against 0.36 m/s^2 planned, 205.6 W).
+  // further on a slowdown than it was solved from (ramping to its start from there, they
+  // would speed up harder than planned).
   CommandProfile starting_no_faster_than(double speed_m_s) const;
 
  private:
@@ -35,8 +34,9 @@ class CommandProfile {
 
 // The commands streamed from the latest plan: each plan timed from when its first command
 // leaves (in real time the clock runs on during a solve: timed from its step, the wheels
-// would catch up), lowered to where the last plan has taken the wheels if that is slower,
-// and each command its input `lead_s` on (the wheels take about that long to reach one).
+// caught up, 0.40-0.45 against 0.36 m/s^2 planned, 205.6 W), lowered to where the last plan
+// has taken the wheels if that is slower, and each command its input `lead_s` on (about
+// the time the wheels take to reach a command: nmpc_tracker's command_lead_s).
 class CommandStream {
  public:
   explicit CommandStream(double lead_s) : lead_s_(lead_s) {}
