@@ -351,6 +351,15 @@ TEST(NmpcController, ATurnToTheGoalEndsWhenANewTrajectoryTakesOver) {
 
 namespace {
 
+// The energy planner's trajectory from `start` to `goal` on `map`.
+planner::Plan energy_plan(const terrain::TerrainGrid& map, const terrain::SurfaceMapper& mapper,
+                          const power::PowerConfig& power, const Eigen::Vector3d& start, const Eigen::Vector3d& goal) {
+  planner::PlanRequest request;
+  request.start_pose = start;
+  request.goal_pose = goal;
+  return planner::plan_trajectory(map, mapper, power, request, planner::PlannerMode::Energy);
+}
+
 // The power-aware loop as in real time: the rover stepped at the simulator's 100 Hz with
 // its 50 ms command ramp, every third command landing 20 ms late (a step held up by a plan
 // or a scan). Each step's measured power is the model's (no mismatch: the bias stays near
@@ -361,10 +370,7 @@ double peak_with_late_commands(bool measured_speed_given, bool every_warm_solve_
   const terrain::TerrainGrid map = ground(std::tan(10 * M_PI / 180));
   const terrain::SurfaceMapper mapper(map);
   const power::PowerConfig power;
-  planner::PlanRequest request;
-  request.start_pose = {-18, 0, 0};
-  request.goal_pose = {12, 0, 0};
-  const planner::Plan plan = planner::plan_trajectory(map, mapper, power, request, planner::PlannerMode::Energy);
+  const planner::Plan plan = energy_plan(map, mapper, power, {-18, 0, 0}, {12, 0, 0});
   const nmpc::SplineReference reference(plan.trajectory);
   nmpc::ControllerConfig config = generous_deadline();
   if (every_warm_solve_late) config.deadline_s = 1e-9;
@@ -441,8 +447,10 @@ namespace {
 // 50 ms command ramp, every third step's command landing two ticks (20 ms) late. One
 // command per step (`streamed` false) leaves the wheels at the last command's speed for
 // those ticks, without the credit: 204.3 W (201.2 W one tick late, 198.1 W on time).
-// Streamed from the last step's plan (`CommandProfile`, the speed 50 ms on at each tick, as
-// nmpc_tracker's command_rate_hz does) they follow the plan: 198.1 W, one to three ticks late.
+// Streamed from the last step's plan (nmpc::CommandStream, as nmpc_tracker's command_rate_hz;
+// the lead 50 ms, since here a command applies from its own tick on, where terrain_sim ramps
+// a streamed one from the step before: 40 ms there) they follow the plan: 198.1 W, one to
+// three ticks late.
 double peak_on_a_steepening_climb_with_late_steps(bool streamed) {
   terrain::TerrainGrid map = terrain::TerrainGrid::covering({-25, -25}, {50, 50}, 0.1);
   map.add_layer("traversability", 1.0f);
@@ -453,10 +461,8 @@ double peak_on_a_steepening_climb_with_late_steps(bool streamed) {
   }
   const terrain::SurfaceMapper mapper(map);
   const power::PowerConfig power;
-  planner::PlanRequest request;
-  request.start_pose = {-10, 0, 0};
-  request.goal_pose = {8, 0, 0};
-  const planner::Plan plan = planner::plan_trajectory(map, mapper, power, request, planner::PlannerMode::Energy);
+  const Eigen::Vector3d goal(8, 0, 0);
+  const planner::Plan plan = energy_plan(map, mapper, power, {-10, 0, 0}, goal);
   const nmpc::SplineReference reference(plan.trajectory);
   nmpc::ControllerConfig config = generous_deadline();
   config.nmpc.power_aware = true;
@@ -493,7 +499,7 @@ double peak_on_a_steepening_climb_with_late_steps(bool streamed) {
       peak_w = std::max(peak_w, power_w);
     }
   }
-  const double distance_m = std::hypot(rover.state().x_m - request.goal_pose.x(), rover.state().y_m - request.goal_pose.y());
+  const double distance_m = std::hypot(rover.state().x_m - goal.x(), rover.state().y_m - goal.y());
   std::printf("steepening climb, every third step two ticks late, %s: peak %.2f W at x = %.2f m of %.2f W, %.3f m from the goal\n",
               streamed ? "streamed from the plan" : "one command per step", peak_w, peak_x_m, plan.power_limit_w,
               distance_m);
