@@ -16,4 +16,5 @@ nmpc_tracker:
     power_margin_w: 1.0           # power_aware: the power rows aim this far under the cap (real time: 5.0, nmpc_real_time.yaml)
     power_bias_time_constant_s: 0.05 # power_aware: the bias (measured - model, every /power/measured sample) filtered with this time constant
     stale_trajectory_s: 1.0       # refuse a /trajectory that ended more than this before it arrived
+    odometry_gap_s: 0.5           # /odom again after this long without (a link cut; sim's deadman: 0.5 s): the reference resumes where the rover is on it
     power_status_timeout_s: 1.0   # no /power/status this long (power_budget gone): the configured nominal cap

@@ -42,8 +42,8 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   find_package(rtgnav_sim REQUIRED)
   include(GoogleTest)
-  add_executable(test_nmpc test/test_unicycle_model.cpp test/test_nmpc_problem.cpp test/test_nmpc_closed_loop.cpp
-    test/test_command_profile.cpp)
+  add_executable(test_nmpc test/test_unicycle_model.cpp test/test_tracking_reference.cpp test/test_nmpc_problem.cpp
+    test/test_nmpc_closed_loop.cpp test/test_command_profile.cpp)
   target_link_libraries(test_nmpc PRIVATE rtgnav_nmpc rtgnav_sim::rtgnav_sim GTest::gtest_main)
   gtest_discover_tests(test_nmpc DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
 

@@ -13,8 +13,14 @@
 // from when its first command left), each the plan's input command_lead_s on: a step that
 // comes late then leaves the wheels on the plan, where one command per step left them
 // holding the last one's speed (real time: a rover slowing on a climb lost that
-// deceleration's credit, 4-12 W over the cap; docs/nmpc_real_time.md).
+// deceleration's credit, 4-12 W over the cap; docs/nmpc_real_time.md). When odometry
+// comes again after a gap of odometry_gap_s or more (a link cut: the simulator's deadman
+// braked the rover meanwhile), or a trajectory is taken that began longer ago (a respawned
+// controller, the planner's transient-local one), the reference is taken up where the
+// rover is on it, not raced back onto where it ran on to.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <memory>
 #include <optional>
@@ -90,6 +96,8 @@ class NmpcTrackerComponent : public Node {
     if (!(command_lead_s >= 0)) throw std::invalid_argument("nmpc_tracker: parameter 'command_lead_s' must be >= 0");
     stream_ = nmpc::CommandStream(command_lead_s);
     stale_after_s_ = declare_parameter<double>("stale_trajectory_s", 1.0);
+    odometry_gap_s_ = declare_parameter<double>("odometry_gap_s", odometry_gap_s_);
+    if (!(odometry_gap_s_ > 0)) throw std::invalid_argument("nmpc_tracker: parameter 'odometry_gap_s' must be > 0");
     power_status_ = SilenceWatch(declare_parameter<double>("power_status_timeout_s", 1.0));
     controller_ = std::make_unique<nmpc::NmpcController>(config, power_);
     controller_->set_power_limit(power_.cap_w());  // until /power/status
@@ -159,6 +167,11 @@ class NmpcTrackerComponent : public Node {
     trajectory_id_ = id;
     controller_->reset();  // a new problem: no warm start from the old one (inputs continue)
     RTGNAV_INFO(get_logger(), "tracking trajectory %u (%.1f s)", trajectory_id_, reference_->duration_s());
+    const double began_s = (now() - start).seconds();
+    resume_.reset();  // a fresh trajectory starts from the odometry, or ahead on the last one
+    if (began_s > odometry_gap_s_) {
+      resume_ = Resume{start, "trajectory " + std::to_string(id) + " began " + format_seconds(began_s) + " s ago"};
+    }
   }
 
   // The odometry, and the projected motion state it implies for the power bias.
@@ -170,6 +183,11 @@ class NmpcTrackerComponent : public Node {
     const double wheel_speed_m_s = odom->twist().twist().linear().x();
     wheel_rate_m_s2_ = 0;
     const double tick_s = odom_ ? (stamp - Time(odom_->header().stamp())).seconds() : 0.0;
+    if (tick_s >= odometry_gap_s_ && Time(odom_->header().stamp()).nanoseconds() > 0) {
+      const Time last_heard(odom_->header().stamp());
+      resume_ = Resume{last_heard - Duration::from_seconds(odometry_gap_s_),
+                       "odometry again after " + format_seconds(tick_s) + " s without"};
+    }
     if (tick_s > 1e-4) {
       wheel_rate_m_s2_ = (wheel_speed_m_s - odom_->twist().twist().linear().x()) / tick_s;
       // A power sample is the mean over its tick: paired with the mean speeds over the tick
@@ -265,12 +283,44 @@ class NmpcTrackerComponent : public Node {
     return twist;
   }
 
+  static std::string format_seconds(double seconds) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", seconds);
+    return text;
+  }
+
+  // The rover was on its own for a while: odometry came again after a gap (a link cut: the
+  // simulator's deadman stopped it if longer than its timeout), or this controller takes up
+  // a trajectory that began a while ago (respawned). The reference ran on meanwhile; from
+  // there the NMPC raced back 1-2 m at v_max on a climb, its solves failing at the cap
+  // (real time: 203.2 W). It resumes where the rover is on it: the time it passes nearest,
+  // searched from `from` (a gap before the last odometry; a trajectory's start) to now.
+  struct Resume {
+    Time from;
+    std::string why;
+  };
+  void resume_reference_at_the_rover(const Resume& resume) {
+    const double now_s = (now() - start_).seconds();
+    const double from_s = std::clamp((resume.from - start_).seconds(), 0.0, std::max(now_s, 0.0));
+    const Eigen::Vector3d here = odometry_pose(*odom_).pose;
+    const double resumed_s = nmpc::nearest_time(*reference_, here.head<2>(), from_s, std::max(from_s, now_s));
+    if (resumed_s >= now_s) return;
+    start_ = start_ + Duration::from_seconds(now_s - resumed_s);
+    controller_->reset();
+    RTGNAV_WARN(get_logger(), "%s: the reference resumes at the rover, %.2f s back", resume.why.c_str(),
+                now_s - resumed_s);
+  }
+
   void control() {
     fall_back_to_nominal_cap_when_power_status_stops();
     if (pending_ && now() >= pending_->start) {
       Pending next = std::move(*pending_);
       pending_.reset();
       track(std::move(next.reference), next.start, next.id);
+    }
+    if (resume_ && reference_ && odom_) {
+      resume_reference_at_the_rover(*resume_);
+      resume_.reset();
     }
     nmpc::ControlOutput out;
     uint8_t source;
@@ -337,6 +387,8 @@ class NmpcTrackerComponent : public Node {
   std::unique_ptr<nmpc::NmpcController> controller_;
   uint8_t mode_ = Tracking::MODE_PAPER;
   double stale_after_s_ = 1.0;
+  double odometry_gap_s_ = 0.5;  // the simulator's deadman timeout (sim.command_timeout_s)
+  std::optional<Resume> resume_;  // at the next control step with odometry
   SilenceWatch power_status_;
   bool nominal_fallback_ = false;
   std::optional<nmpc::SplineReference> reference_;

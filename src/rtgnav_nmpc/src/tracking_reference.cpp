@@ -16,4 +16,19 @@ ReferencePoint SplineReference::at(double t_s) const {
   return point;
 }
 
+double nearest_time(const TrackingReference& reference, const Eigen::Vector2d& position_m, double from_s, double to_s,
+                    double step_s) {
+  double nearest_s = from_s, nearest_m = INFINITY;
+  const int samples = int(std::ceil((to_s - from_s) / step_s));
+  for (int i = 0; i <= samples; ++i) {
+    const double t = std::min(from_s + i * step_s, to_s);
+    const double distance_m = (reference.at(t).pose.head<2>() - position_m).norm();
+    if (distance_m <= nearest_m) {
+      nearest_m = distance_m;
+      nearest_s = t;
+    }
+  }
+  return nearest_s;
+}
+
 }  // namespace rtgnav::nmpc

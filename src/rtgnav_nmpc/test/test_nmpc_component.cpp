@@ -235,6 +235,7 @@ TEST(NmpcTrackerComponent, SolvesFromTheWheelsSpeedWhileTheyLagItsCommands) {
   auto commands_with_the_wheels_held = [](double lag_threshold_m_s) {
     auto options = untimed();
     options.parameters.emplace_back("speed_lag_threshold_m_s", lag_threshold_m_s);
+    options.parameters.emplace_back("odometry_gap_s", 10.0);  // taken up from 2 s in, not where the rover is
     ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", options);
     auto& cmd = fixture.record<geometry_msgs::msg::Twist>("/cmd_vel");
     // Begun 2 s ago: the reference is ahead and the controller wants to speed up.
@@ -256,6 +257,94 @@ TEST(NmpcTrackerComponent, SolvesFromTheWheelsSpeedWhileTheyLagItsCommands) {
   EXPECT_GT(from_the_wheels, 0.5 * a_dt) << "it does ask to speed up";
   EXPECT_LE(from_the_wheels, a_dt + 1e-6);  // the controller's own bound check
   EXPECT_GT(commands_with_the_wheels_held(1e9), 3 * a_dt);
+}
+
+// straight()'s line in closed form: x(t) = 5 (10 s^3 - 15 s^4 + 6 s^5) and its speed
+// v(t) = 5/10 (30 s^2 - 60 s^3 + 30 s^4), s = t / 10.
+double line_x(double t_s) {
+  const double s = t_s / 10;
+  return 5 * s * s * s * (10 - 15 * s + 6 * s * s);
+}
+double line_v(double t_s) {
+  const double s = t_s / 10;
+  return 0.5 * 30 * s * s * (1 - s) * (1 - s);
+}
+
+// Odometry on straight()'s line at `x_m`, stamped now.
+void publish_odometry(ComponentFixture& fixture, double x_m, double v_m_s) {
+  nav_msgs::msg::Odometry odom = at(x_m, 0);
+  odom.header().stamp(fixture.now().to_msg());
+  odom.twist().twist().linear().x(v_m_s);
+  fixture.publish("/odom", odom, rtgnav::SensorDataQoS());
+}
+
+// The reference speed of the first solved step after `after` (the status' command less its
+// speed error) and when it was.
+std::pair<double, rtgnav::Time> reference_speed_of_the_first_step_after(
+    rtgnav_testing::Recorder<rtgnav_msgs::msg::TrackingStatus>& status, rtgnav::Time after) {
+  EXPECT_TRUE(status.wait_until([&](const auto& s) { return rtgnav::Time(s.header().stamp()) > after; }, 1s));
+  for (const auto& s : status.all()) {
+    const rtgnav::Time stamp(s->header().stamp());
+    if (stamp > after && s->source() == Tracking::SOURCE_SOLVED) {
+      return {s->commanded_speed_m_s() - s->speed_error_m_s(), stamp};
+    }
+  }
+  ADD_FAILURE() << "no solved step after " << after.seconds() << " s";
+  return {std::nan(""), after};
+}
+
+// A link cut: odometry along the straight line's first 2 s, then none for 1 s (the rover,
+// on its own, stopped by the simulator's deadman 0.2 s further on). When it comes again,
+// the reference resumes where the rover is on it: the first step asks the line's speed at
+// 2.2 s, not at 3 s on.
+TEST(NmpcTrackerComponent, AfterAnOdometryGapTheReferenceResumesWhereTheRoverIs) {
+  auto reference_speed_after_the_gap = [](double odometry_gap_s) {
+    auto options = untimed();
+    options.parameters.emplace_back("odometry_gap_s", odometry_gap_s);
+    ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", options);
+    auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
+    const rtgnav::Time start = fixture.now();
+    fixture.publish("/trajectory", straight(start, 6), rtgnav::TransientLocalQoS(1));
+    for (int tick = 0; tick < 200; ++tick) {
+      const double t_s = (fixture.now() - start).seconds();
+      publish_odometry(fixture, line_x(t_s), line_v(t_s));
+      fixture.advance(10ms);
+    }
+    fixture.advance(1s);  // the cut
+    const rtgnav::Time resumed = fixture.now();
+    for (int tick = 0; tick < 10; ++tick) {
+      publish_odometry(fixture, line_x(2.2), 0.0);
+      fixture.advance(10ms);
+    }
+    const auto [v_m_s, stamp] = reference_speed_of_the_first_step_after(status, resumed);
+    return std::make_pair(v_m_s, (stamp - start).seconds());
+  };
+  EXPECT_NEAR(reference_speed_after_the_gap(0.5).first, line_v(2.2), 0.01) << "v(3 s) = " << line_v(3.0);
+  const auto [ran_on_v, ran_on_s] = reference_speed_after_the_gap(10.0);  // no gap that long: ran on
+  EXPECT_NEAR(ran_on_v, line_v(ran_on_s), 1e-6) << "v(2.2 s) = " << line_v(2.2);
+}
+
+// A respawned controller: the planner's transient-local trajectory began 3 s ago, and the
+// rover stands 1 s into it (the deadman stopped it). It is taken up from there: the first
+// step asks the line's speed at 1 s, not at 3 s.
+TEST(NmpcTrackerComponent, ATrajectoryThatBeganLongAgoIsTakenUpWhereTheRoverIs) {
+  auto reference_speed_on_taking_it = [](double odometry_gap_s) {
+    auto options = untimed();
+    options.parameters.emplace_back("odometry_gap_s", odometry_gap_s);
+    ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", options);
+    auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
+    const rtgnav::Time taken = fixture.now(), start = taken - rtgnav::Duration::from_seconds(3.0);
+    fixture.publish("/trajectory", straight(start, 7), rtgnav::TransientLocalQoS(1));
+    for (int tick = 0; tick < 10; ++tick) {
+      publish_odometry(fixture, line_x(1.0), 0.0);
+      fixture.advance(10ms);
+    }
+    const auto [v_m_s, stamp] = reference_speed_of_the_first_step_after(status, taken);
+    return std::make_pair(v_m_s, (stamp - start).seconds());
+  };
+  EXPECT_NEAR(reference_speed_on_taking_it(0.5).first, line_v(1.0), 0.01) << "v(3 s) = " << line_v(3.0);
+  const auto [ran_on_v, ran_on_s] = reference_speed_on_taking_it(10.0);  // not that old: from 3 s in
+  EXPECT_NEAR(ran_on_v, line_v(ran_on_s), 1e-6) << "v(1 s) = " << line_v(1.0);
 }
 
 // With command_rate_hz, /cmd_vel comes at that rate from each step's plan: at a control step

@@ -32,4 +32,10 @@ class SplineReference : public TrackingReference {
   planner::QuinticSpline<3> spline_;
 };
 
+// The time in [from_s, to_s] at which the reference passes nearest `position_m` (x, y),
+// sampled every step_s (the last of equal ones: the end of a wait): where a rover that was
+// on its own for a while, its odometry cut off, is on its reference.
+double nearest_time(const TrackingReference& reference, const Eigen::Vector2d& position_m, double from_s, double to_s,
+                    double step_s = 0.01);
+
 }  // namespace rtgnav::nmpc

@@ -1,0 +1,36 @@
+// TrackingReference against the minimum-jerk line in closed form.
+#include <gtest/gtest.h>
+
+#include "rtgnav_nmpc/tracking_reference.hpp"
+
+namespace {
+
+using rtgnav::nmpc::SplineReference;
+
+// Rest to rest from (0, 0) to (5, 0) in 10 s: x(t) = 5 (10 s^3 - 15 s^4 + 6 s^5), s = t / 10.
+SplineReference straight_line() {
+  rtgnav::planner::BoundaryState<3> from, to;
+  to.position = {5.0, 0.0, 0.0};
+  return SplineReference(rtgnav::planner::QuinticSpline<3>::minimum_jerk(from, to, {}, {10.0}));
+}
+
+double minimum_jerk_x(double t_s) {
+  const double s = t_s / 10.0;
+  return 5.0 * (10 * s * s * s - 15 * s * s * s * s + 6 * s * s * s * s * s);
+}
+
+TEST(TrackingReference, NearestTimeIsWhenTheLinePassesThePointAbeam) {
+  const SplineReference reference = straight_line();
+  for (double t_s : {2.0, 3.7, 5.0, 8.25}) {
+    // 0.4 m to the side of where the reference is at t_s: nearest at t_s, to the 10 ms sampling.
+    const Eigen::Vector2d beside(minimum_jerk_x(t_s), 0.4);
+    EXPECT_NEAR(rtgnav::nmpc::nearest_time(reference, beside, 0.0, 10.0), t_s, 0.01) << t_s;
+  }
+  // Outside the window: its nearest edge.
+  EXPECT_DOUBLE_EQ(rtgnav::nmpc::nearest_time(reference, {minimum_jerk_x(2.0), 0.0}, 3.0, 6.0), 3.0);
+  EXPECT_NEAR(rtgnav::nmpc::nearest_time(reference, {minimum_jerk_x(8.0), 0.0}, 3.0, 6.0), 6.0, 1e-9);
+  // At rest at the end after 10 s: every later sample is as near, the last one is taken.
+  EXPECT_NEAR(rtgnav::nmpc::nearest_time(reference, {5.0, 0.0}, 8.0, 12.0), 12.0, 1e-9);
+}
+
+}  // namespace
