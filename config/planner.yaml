@@ -11,5 +11,6 @@ planner:
     replan_tracking_error_m: 1.0  # replan from the current state past this distance from the trajectory
     replan_min_interval_s: 1.0    # at most one map- or tracking-triggered replan per interval (each takes 0.1-0.8 s)
     replan_max_lookahead_s: 3.0   # a replan starts 1.5 x the last plan's latency ahead on the trajectory, at most this
+    replan_odometry_gap_s: 0.5    # /odom again after this long without (a link cut; sim's deadman: 0.5 s): replan from the rover's odometry
     power_status_timeout_s: 1.0   # no /power/status this long (power_budget gone): a plan says it uses the nominal cap and last charge
     map_stale_after_s: 3.0        # no /terrain/map this long (perception gone; it sends 2 Hz): warn, plans say 'on a stale map'

@@ -4,7 +4,9 @@
 // status with its reason, never an empty or stale trajectory. It replans from the current
 // state on a new goal, when a new map puts an obstacle within the rover's half width of
 // the rest of the trajectory, when the rover strays from it by more than
-// replan_tracking_error_m, and when power_budget releases a hold; a goal whose first plan
+// replan_tracking_error_m, when odometry comes again after a gap of replan_odometry_gap_s
+// (a link cut: the rover was on its own, its deadman braked it), and when power_budget
+// releases a hold; a goal whose first plan
 // failed is tried again on each new map; a trajectory starts at the instant of its start
 // state (planning takes time); while a hold is requested it publishes a waiting
 // trajectory at the current pose. A goal with a position that is not finite or no unit
@@ -68,6 +70,10 @@ class PlannerComponent : public Node {
     replan_tracking_error_m_ = declare_parameter<double>("replan_tracking_error_m", 1.0);
     replan_min_interval_s_ = declare_parameter<double>("replan_min_interval_s", 1.0);
     max_lookahead_s_ = declare_parameter<double>("replan_max_lookahead_s", 3.0);
+    replan_odometry_gap_s_ = declare_parameter<double>("replan_odometry_gap_s", 0.5);
+    if (!(replan_odometry_gap_s_ > 0)) {
+      throw std::invalid_argument("planner: parameter 'replan_odometry_gap_s' must be > 0 s");
+    }
     // Plans keep this far under the cap: the perceived map's slopes are not the ground's.
     config_.optimizer.cap_headroom_w = declare_parameter<double>("power_headroom_w", 1.0);
     power_status_ = SilenceWatch(declare_parameter<double>("power_status_timeout_s", 1.0));
@@ -101,9 +107,16 @@ class PlannerComponent : public Node {
         });
     odom_subscription_ = create_subscription<nav_msgs::msg::Odometry>(
         "/odom", SensorDataQoS(), [this](std::shared_ptr<const nav_msgs::msg::Odometry> odom) {
+          const double gap_s = odom_ ? (Time(odom->header().stamp()) - Time(odom_->header().stamp())).seconds() : 0.0;
+          const bool after_a_gap = gap_s >= replan_odometry_gap_s_ && Time(odom_->header().stamp()).nanoseconds() > 0;
           odom_ = std::move(odom);
           if (pending_goal_ && map_) {
             plan();
+          } else if (active_ && after_a_gap) {
+            // Where the rover is, not where the trajectory went on to without it: from there
+            // the controller raced back 1-2 m at v_max on a climb (real time: over the cap).
+            RTGNAV_INFO(get_logger(), "replanning: odometry again after %.2f s without", gap_s);
+            plan(true);
           } else if (active_ && may_replan() && tracking_error_m() > replan_tracking_error_m_) {
             RTGNAV_INFO(get_logger(), "replanning: %.2f m off the trajectory", tracking_error_m());
             plan();
@@ -246,7 +259,8 @@ class PlannerComponent : public Node {
     publish_status(Status::STATE_WAITING, "holding: power_budget asks to recharge");
   }
 
-  void plan() {
+  // `from_odometry`: from the rover's odometry even when it follows the active trajectory.
+  void plan(bool from_odometry = false) {
     if (holding_) return;  // the hold's waiting trajectory stands until released
     if (!map_ || !odom_) {
       publish_status(Status::STATE_WAITING, !map_ ? "no terrain map yet" : "no odometry yet");
@@ -264,7 +278,7 @@ class PlannerComponent : public Node {
       // published: planning takes 0.2 s here and seconds under load, time the rover drives
       // on. Stamped at publishing, the rover was that far ahead of the new reference.
       Time start_time;
-      if (active_ && tracking_error_m() <= replan_tracking_error_m_) {
+      if (active_ && !from_odometry && tracking_error_m() <= replan_tracking_error_m_) {
         // The rover follows the active trajectory: start from its state a little ahead, so
         // the new one is continuous in velocity and acceleration for the controller and
         // starts after it arrives: 1.5 x the last plan's latency (0 in a discrete-event
@@ -394,7 +408,7 @@ class PlannerComponent : public Node {
   planner::PlannerMode mode_ = planner::PlannerMode::Energy;
   planner::PlannerConfig config_;
   double power_sample_period_s_ = 0.1;
-  double replan_tracking_error_m_ = 1.0, replan_min_interval_s_ = 1.0;
+  double replan_tracking_error_m_ = 1.0, replan_min_interval_s_ = 1.0, replan_odometry_gap_s_ = 0.5;
   double planning_latency_s_ = 0;  // of the last plan, in node time
   double max_lookahead_s_ = 3.0;
   bool failed_goal_ = false;  // the goal's last plan failed: retry on the next map

@@ -304,6 +304,37 @@ TEST(PlannerComponent, AReplanFromOdometryStartsAtTheOdometrysStamp) {
   EXPECT_NEAR(replanned.coefficients_y()[0], 6.5, 1e-6);
 }
 
+// A link cut: odometry on the trajectory, then none for more than replan_odometry_gap_s
+// (0.5 s): the rover was on its own, and the planner replans from the odometry when it
+// comes again, though the rover is on the trajectory. A shorter gap is no reason.
+TEST(PlannerComponent, OdometryAgainAfterAGapIsAReplanFromIt) {
+  for (const double gap_s : {0.3, 0.8}) {
+    PlannedOnOpenGround planned;
+    auto& [fixture, trajectory, status, open] = planned;
+    ASSERT_TRUE(trajectory.wait_for(1, 2s));
+    const auto first = *trajectory.last();
+    auto on_the_trajectory = [&] {
+      auto odom = at(x_derivative(first, (fixture.now() - rtgnav::Time(first.start_time())).seconds(), 0), 4);
+      odom.header().stamp(fixture.now().to_msg());
+      return odom;
+    };
+    fixture.advance(2s);
+    fixture.publish("/odom", on_the_trajectory(), rtgnav::SensorDataQoS());
+    fixture.advance(std::chrono::milliseconds(int(gap_s * 1000)));
+    const auto resumed = on_the_trajectory();
+    fixture.publish("/odom", resumed, rtgnav::SensorDataQoS());
+    fixture.advance(100ms);
+    if (gap_s < 0.5) {
+      EXPECT_FALSE(trajectory.wait_for(2, 500ms)) << "a gap of " << gap_s << " s";
+      continue;
+    }
+    ASSERT_TRUE(trajectory.wait_for(2, 2s)) << "a gap of " << gap_s << " s";
+    const auto& replanned = *trajectory.last();
+    EXPECT_NEAR(seconds(replanned.start_time()), seconds(resumed.header().stamp()), 1e-6);
+    EXPECT_NEAR(replanned.coefficients_x()[0], resumed.pose().pose().position().x(), 1e-6) << "from the odometry";
+  }
+}
+
 // perception gone quiet (issue 12): the planner plans on the last map it has, warns once
 // after map_stale_after_s (3 s) and says so in the status of each plan, until a map comes.
 TEST(PlannerComponent, PlansOnTheLastMapWhenMapsStopAndSaysItIsStale) {
