@@ -138,5 +138,14 @@ TEST(TwoHosts, MissionCrossesTheLinkStopsWhenItIsCutAndResumes) {
   const size_t braking = rover_log.find("[terrain_sim]: deadman: no /cmd_vel for 0.50 s: braking to a stop");
   EXPECT_NE(braking, std::string::npos) << rover_log.substr(0, 3000);
   EXPECT_NE(rover_log.find("[terrain_sim]: /cmd_vel again: following the commands", braking), std::string::npos);
+  // When it came back, the planner planned again from the rover's odometry, and the
+  // controller took up its reference where the rover was (if the plan was not there
+  // first): no race back 1-2 m at v_max onto where the reference ran on to (before that:
+  // e_y 0.08-0.12 m, 198.8-203.2 W; docs/nmpc_real_time.md, "After a link cut").
+  EXPECT_NE(ground.output().find("[planner]: replanning: odometry again after"), std::string::npos)
+      << ground.output().substr(0, 3000);
+  const double cap_w = metrics["power_limit_w"].as<double>();
+  EXPECT_LE(metrics["p_tmax_w"].as<double>(), 1.05 * cap_w);  // the launched missions' bound (test_mission_launch.cpp)
+  EXPECT_LT(metrics["e_y_rms_m"].as<double>(), 0.15);
   fs::remove_all(dir);
 }
