@@ -6,15 +6,14 @@
 
 namespace rtgnav::nmpc {
 
-CommandProfile::CommandProfile(double start_s, double step_s, const Eigen::Vector2d& from,
-                               std::vector<Eigen::Vector2d> planned)
-    : start_s_(start_s), step_s_(step_s), from_(from), planned_(std::move(planned)) {
-  if (!(step_s > 0) || !std::isfinite(start_s)) throw std::invalid_argument("CommandProfile: needs a finite start and a step > 0");
+CommandProfile::CommandProfile(double step_s, const Eigen::Vector2d& from, std::vector<Eigen::Vector2d> planned)
+    : step_s_(step_s), from_(from), planned_(std::move(planned)) {
+  if (!(step_s > 0)) throw std::invalid_argument("CommandProfile: needs a step > 0");
 }
 
 Eigen::Vector2d CommandProfile::at(double t_s) const {
   if (planned_.empty()) return from_;
-  const double steps = (t_s - start_s_) / step_s_;
+  const double steps = t_s / step_s_;
   if (!(steps > 0)) return from_;  // before the start (and NaN)
   const size_t j = size_t(std::floor(steps));
   if (j >= planned_.size()) return planned_.back();

@@ -99,7 +99,7 @@ ControlOutput NmpcController::unsolved_command(CommandSource source, const std::
   out.v_body_m_s = out.v_m_s * last_body_scale_.x();
   out.omega_body_rad_s = out.omega_rad_s * last_body_scale_.y();
   out.warning = why;
-  out.plan = CommandProfile(0.0, config_.nmpc.dt_s, last_input_, {});
+  out.plan = CommandProfile(config_.nmpc.dt_s, last_input_, {});
   return out;
 }
 
@@ -146,7 +146,7 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
     have_solution_ = false;
     turning_to_goal_ = false;
     out.source = CommandSource::Arrived;
-    out.plan = CommandProfile(0.0, dt, last_input_, {});
+    out.plan = CommandProfile(dt, last_input_, {});
     return out;
   }
   if (t_s < reference.duration_s()) {
@@ -316,7 +316,7 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
     out.warning = why + ": following the last good solution";
   }
   last_input_ = u;
-  out.plan = CommandProfile(0.0, dt, inputs.previous_input, std::move(planned));
+  out.plan = CommandProfile(dt, inputs.previous_input, std::move(planned));
   out.v_m_s = u.x();
   out.omega_rad_s = u.y();
   const TerrainAngles here = angles ? angles(pose) : TerrainAngles{};

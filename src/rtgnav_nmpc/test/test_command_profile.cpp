@@ -7,7 +7,7 @@ using rtgnav::nmpc::CommandProfile;
 
 // From (0.50, 0.10) at t = 0 to (0.55, 0.00) at 0.05 s, then (0.57, -0.02) at 0.10 s.
 TEST(CommandProfile, RampsFromItsStartInputThroughEachPlannedInputThenHoldsTheLast) {
-  const CommandProfile profile(0.0, 0.05, {0.50, 0.10}, {{0.55, 0.00}, {0.57, -0.02}});
+  const CommandProfile profile(0.05, {0.50, 0.10}, {{0.55, 0.00}, {0.57, -0.02}});
   EXPECT_NEAR(profile.at(-0.01).x(), 0.50, 1e-12) << "before the start: where it starts";
   EXPECT_NEAR(profile.at(0.0).x(), 0.50, 1e-12);
   EXPECT_NEAR(profile.at(0.01).x(), 0.51, 1e-12);
@@ -19,20 +19,20 @@ TEST(CommandProfile, RampsFromItsStartInputThroughEachPlannedInputThenHoldsTheLa
   EXPECT_NEAR(profile.at(3.0).y(), -0.02, 1e-12) << "after the end: the last input held";
 }
 
-TEST(CommandProfile, WithNothingPlannedHoldsItsInputAndStartsWhereItIsTold) {
-  const CommandProfile held(2.0, 0.05, {0.3, 0.0}, {});
+TEST(CommandProfile, WithNothingPlannedHoldsItsInput) {
+  const CommandProfile held(0.05, {0.3, 0.0}, {});
   EXPECT_EQ(held.at(0.0), Eigen::Vector2d(0.3, 0.0));
   EXPECT_EQ(held.at(9.0), Eigen::Vector2d(0.3, 0.0));
-  const CommandProfile later(2.0, 0.1, {0.0, 0.0}, {{0.2, 0.0}});
-  EXPECT_NEAR(later.at(2.05).x(), 0.1, 1e-12);
+  const CommandProfile longer_steps(0.1, {0.0, 0.0}, {{0.2, 0.0}});
+  EXPECT_NEAR(longer_steps.at(0.05).x(), 0.1, 1e-12);
   EXPECT_EQ(CommandProfile().at(1.0), Eigen::Vector2d::Zero());
-  EXPECT_THROW(CommandProfile(0.0, 0.0, {0, 0}, {}), std::invalid_argument);
+  EXPECT_THROW(CommandProfile(0.0, {0, 0}, {}), std::invalid_argument);
 }
 
 // Found at 0.49 m/s by a plan from 0.50 to 0.48, 0.46: lowered by 0.01 throughout, its
 // turn rates as they were; found at 0.51 (ahead of it), as it is.
 TEST(CommandProfile, StartingNoFasterThanTheWheelsLowersTheWholePlan) {
-  const CommandProfile down(0.0, 0.05, {0.50, 0.1}, {{0.48, 0.2}, {0.46, 0.3}});
+  const CommandProfile down(0.05, {0.50, 0.1}, {{0.48, 0.2}, {0.46, 0.3}});
   const CommandProfile lowered = down.starting_no_faster_than(0.49);
   EXPECT_NEAR(lowered.at(0.0).x(), 0.49, 1e-12);
   EXPECT_NEAR(lowered.at(0.025).x(), 0.48, 1e-12);
@@ -48,9 +48,9 @@ TEST(CommandProfile, StartingNoFasterThanTheWheelsLowersTheWholePlan) {
 TEST(CommandStream, TimesEachPlanFromWhenItIsTakenLoweredToWhereTheLastTookTheWheels) {
   rtgnav::nmpc::CommandStream stream(0.04);
   EXPECT_EQ(stream.command_at(0.5), Eigen::Vector2d::Zero()) << "nothing planned yet: still";
-  stream.take(CommandProfile(0.0, 0.05, {0.50, 0.0}, {{0.48, 0.0}, {0.46, 0.0}}), 1.0);
+  stream.take(CommandProfile(0.05, {0.50, 0.0}, {{0.48, 0.0}, {0.46, 0.0}}), 1.0);
   EXPECT_NEAR(stream.command_at(1.0).x(), 0.484, 1e-12);
-  stream.take(CommandProfile(0.0, 0.05, {0.48, 0.0}, {{0.47, 0.0}}), 1.075);
+  stream.take(CommandProfile(0.05, {0.48, 0.0}, {{0.47, 0.0}}), 1.075);
   EXPECT_NEAR(stream.command_at(1.075).x(), 0.462, 1e-12);
   EXPECT_NEAR(stream.command_at(2.0).x(), 0.46, 1e-12) << "its last input held";
 }

@@ -14,10 +14,11 @@ namespace rtgnav::nmpc {
 class CommandProfile {
  public:
   CommandProfile() = default;  // zero, always
-  // `planned[j]` is reached at start_s + (j + 1) step_s; empty `planned`: `from` held.
-  CommandProfile(double start_s, double step_s, const Eigen::Vector2d& from, std::vector<Eigen::Vector2d> planned);
+  // From `from` at t = 0 (the step's start); `planned[j]` is reached at (j + 1) step_s;
+  // empty `planned`: `from` held.
+  CommandProfile(double step_s, const Eigen::Vector2d& from, std::vector<Eigen::Vector2d> planned);
 
-  // (v, omega) at t_s: `from` before the start, the last planned input after the end.
+  // (v, omega) at t_s: `from` before 0, the last planned input after the end.
   Eigen::Vector2d at(double t_s) const;
 
   // This plan lowered, every speed by as much as `speed_m_s` is below its start (never
@@ -27,7 +28,7 @@ class CommandProfile {
   CommandProfile starting_no_faster_than(double speed_m_s) const;
 
  private:
-  double start_s_ = 0, step_s_ = 1;
+  double step_s_ = 1;
   Eigen::Vector2d from_ = Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> planned_;
 };
