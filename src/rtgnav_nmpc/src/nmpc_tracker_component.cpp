@@ -17,7 +17,8 @@
 // comes again after a gap of odometry_gap_s or more (a link cut: the simulator's deadman
 // braked the rover meanwhile), or a trajectory is taken that began longer ago (a respawned
 // controller, the planner's transient-local one), the reference is taken up where the
-// rover is on it, not raced back onto where it ran on to.
+// rover is on it, not raced back onto where it ran on to, and runs on at the rover's pace
+// until the rover is up to its speed.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -167,11 +168,16 @@ class NmpcTrackerComponent : public Node {
     trajectory_id_ = id;
     controller_->reset();  // a new problem: no warm start from the old one (inputs continue)
     RTGNAV_INFO(get_logger(), "tracking trajectory %u (%.1f s)", trajectory_id_, reference_->duration_s());
+    // One that began a while ago, or this controller's first (respawned, it cannot know the
+    // rover followed it since its start): taken up where the rover is on it. A replan starts
+    // from the odometry or ahead on the last trajectory.
     const double began_s = (now() - start).seconds();
-    resume_.reset();  // a fresh trajectory starts from the odometry, or ahead on the last one
-    if (began_s > odometry_gap_s_) {
+    resume_.reset();
+    waiting_for_the_rover_ = false;
+    if (began_s > odometry_gap_s_ || (!tracked_before_ && began_s > 0)) {
       resume_ = Resume{start, "trajectory " + std::to_string(id) + " began " + format_seconds(began_s) + " s ago"};
     }
+    tracked_before_ = true;
   }
 
   // The odometry, and the projected motion state it implies for the power bias.
@@ -305,11 +311,35 @@ class NmpcTrackerComponent : public Node {
     const Eigen::Vector3d here = odometry_pose(*odom_).pose;
     const double resumed_s = nmpc::nearest_time(*reference_, here.head<2>(), from_s, std::max(from_s, now_s));
     if (resumed_s >= now_s) return;
+    waiting_for_the_rover_ = true;
+    last_waited_ = now();
     start_ = start_ + Duration::from_seconds(now_s - resumed_s);
     controller_->reset();
     RTGNAV_WARN(get_logger(), "%s: the reference resumes at the rover, %.2f s back", resume.why.c_str(),
                 now_s - resumed_s);
   }
+
+  // After a resume the rover may be slower than its reference (stopped by the deadman where
+  // the reference resumed, which moves on at speed). The reference then runs on at the
+  // rover's pace, v / v_ref of the clock's, until the rover is up to its speed: the NMPC
+  // speeds the rover up to the reference's speed rather than racing it back onto a
+  // reference that ran ahead meanwhile (after a respawn: 0.36 m behind at v_max on a climb,
+  // solves failing at the cap, 200.6-204.0 W).
+  void let_the_reference_wait_for_the_rover() {
+    const Time time = now();
+    const double waited_s = (time - last_waited_).seconds();
+    last_waited_ = time;
+    const double reference_m_s = reference_->at((time - start_).seconds()).v_m_s;
+    const OdometryPose here = odometry_pose(*odom_);
+    const double rover_m_s = odom_->twist().twist().linear().x() * std::cos(here.angles.pitch_rad);
+    if (rover_m_s >= reference_m_s - kUpToSpeed_m_s) {
+      waiting_for_the_rover_ = false;
+      RTGNAV_INFO(get_logger(), "the rover is up to its reference's speed (%.2f m/s) again", reference_m_s);
+      return;
+    }
+    start_ = start_ + Duration::from_seconds(waited_s * (1.0 - std::clamp(rover_m_s / reference_m_s, 0.0, 1.0)));
+  }
+  static constexpr double kUpToSpeed_m_s = 0.02;
 
   void control() {
     fall_back_to_nominal_cap_when_power_status_stops();
@@ -318,6 +348,7 @@ class NmpcTrackerComponent : public Node {
       pending_.reset();
       track(std::move(next.reference), next.start, next.id);
     }
+    if (waiting_for_the_rover_ && reference_ && odom_) let_the_reference_wait_for_the_rover();
     if (resume_ && reference_ && odom_) {
       resume_reference_at_the_rover(*resume_);
       resume_.reset();
@@ -389,6 +420,9 @@ class NmpcTrackerComponent : public Node {
   double stale_after_s_ = 1.0;
   double odometry_gap_s_ = 0.5;  // the simulator's deadman timeout (sim.command_timeout_s)
   std::optional<Resume> resume_;  // at the next control step with odometry
+  bool waiting_for_the_rover_ = false;  // since the last resume, until the rover is up to speed
+  bool tracked_before_ = false;
+  Time last_waited_;
   SilenceWatch power_status_;
   bool nominal_fallback_ = false;
   std::optional<nmpc::SplineReference> reference_;

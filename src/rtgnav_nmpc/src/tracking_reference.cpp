@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace rtgnav::nmpc {
 
@@ -17,18 +19,19 @@ ReferencePoint SplineReference::at(double t_s) const {
 }
 
 double nearest_time(const TrackingReference& reference, const Eigen::Vector2d& position_m, double from_s, double to_s,
-                    double step_s) {
-  double nearest_s = from_s, nearest_m = INFINITY;
-  const int samples = int(std::ceil((to_s - from_s) / step_s));
+                    double step_s, double tolerance_m) {
+  const int samples = std::max(0, int(std::ceil((to_s - from_s) / step_s)));
+  std::vector<std::pair<double, double>> distances;  // (t, m)
+  double nearest_m = INFINITY;
   for (int i = 0; i <= samples; ++i) {
     const double t = std::min(from_s + i * step_s, to_s);
-    const double distance_m = (reference.at(t).pose.head<2>() - position_m).norm();
-    if (distance_m <= nearest_m) {
-      nearest_m = distance_m;
-      nearest_s = t;
-    }
+    distances.emplace_back(t, (reference.at(t).pose.head<2>() - position_m).norm());
+    nearest_m = std::min(nearest_m, distances.back().second);
   }
-  return nearest_s;
+  for (auto it = distances.rbegin(); it != distances.rend(); ++it) {
+    if (it->second <= nearest_m + tolerance_m) return it->first;
+  }
+  return from_s;  // NaN distances throughout
 }
 
 }  // namespace rtgnav::nmpc

@@ -235,14 +235,12 @@ TEST(NmpcTrackerComponent, SolvesFromTheWheelsSpeedWhileTheyLagItsCommands) {
   auto commands_with_the_wheels_held = [](double lag_threshold_m_s) {
     auto options = untimed();
     options.parameters.emplace_back("speed_lag_threshold_m_s", lag_threshold_m_s);
-    options.parameters.emplace_back("odometry_gap_s", 10.0);  // taken up from 2 s in, not where the rover is
     ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", options);
     auto& cmd = fixture.record<geometry_msgs::msg::Twist>("/cmd_vel");
-    // Begun 2 s ago: the reference is ahead and the controller wants to speed up.
-    fixture.publish("/trajectory", straight(fixture.now() - rtgnav::Duration::from_seconds(2.0), 4),
-                    rtgnav::TransientLocalQoS(1));
+    // The rover 1 m behind the trajectory's start: the controller wants to speed up.
+    fixture.publish("/trajectory", straight(fixture.now(), 4), rtgnav::TransientLocalQoS(1));
     for (int tick = 0; tick < 50; ++tick) {
-      nav_msgs::msg::Odometry odom = at(0, 0);
+      nav_msgs::msg::Odometry odom = at(-1, 0);
       odom.header().stamp(fixture.now().to_msg());  // wheels at 0 m/s, whatever was commanded
       fixture.publish("/odom", odom, rtgnav::SensorDataQoS());
       fixture.advance(10ms);
@@ -268,6 +266,16 @@ double line_x(double t_s) {
 double line_v(double t_s) {
   const double s = t_s / 10;
   return 0.5 * 30 * s * s * (1 - s) * (1 - s);
+}
+// Its speed where a reference resumed for a rover standing at x(t_s) may ask: the line's
+// from t_s to where it is 1 cm on (nearest_time's tolerance), x found by bisection.
+double line_v_resumed_from(double t_s) {
+  double before = t_s, after = 10.0;
+  while (after - before > 1e-9) {
+    const double mid = 0.5 * (before + after);
+    (line_x(mid) > line_x(t_s) + 0.01 ? after : before) = mid;
+  }
+  return line_v(before);
 }
 
 // Odometry on straight()'s line at `x_m`, stamped now.
@@ -319,32 +327,87 @@ TEST(NmpcTrackerComponent, AfterAnOdometryGapTheReferenceResumesWhereTheRoverIs)
     const auto [v_m_s, stamp] = reference_speed_of_the_first_step_after(status, resumed);
     return std::make_pair(v_m_s, (stamp - start).seconds());
   };
-  EXPECT_NEAR(reference_speed_after_the_gap(0.5).first, line_v(2.2), 0.01) << "v(3 s) = " << line_v(3.0);
+  const double resumed_v = reference_speed_after_the_gap(0.5).first;
+  EXPECT_GE(resumed_v, line_v(2.2) - 1e-9) << "v(3 s) = " << line_v(3.0);
+  EXPECT_LE(resumed_v, line_v_resumed_from(2.2)) << "v(3 s) = " << line_v(3.0);
   const auto [ran_on_v, ran_on_s] = reference_speed_after_the_gap(10.0);  // no gap that long: ran on
   EXPECT_NEAR(ran_on_v, line_v(ran_on_s), 1e-6) << "v(2.2 s) = " << line_v(2.2);
 }
 
-// A respawned controller: the planner's transient-local trajectory began 3 s ago, and the
-// rover stands 1 s into it (the deadman stopped it). It is taken up from there: the first
-// step asks the line's speed at 1 s, not at 3 s.
+// A trajectory that began 3 s ago with the rover standing 1 s into it: taken up from there,
+// the first step asking the line's speed at 1 s, not at 3 s, when it is this controller's
+// first (respawned: the planner's transient-local one, the deadman having stopped the
+// rover) or began more than odometry_gap_s ago; tracked from 3 s in otherwise.
 TEST(NmpcTrackerComponent, ATrajectoryThatBeganLongAgoIsTakenUpWhereTheRoverIs) {
-  auto reference_speed_on_taking_it = [](double odometry_gap_s) {
+  auto reference_speed_on_taking_it = [](double odometry_gap_s, bool after_another) {
     auto options = untimed();
     options.parameters.emplace_back("odometry_gap_s", odometry_gap_s);
     ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", options);
     auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
+    if (after_another) {
+      publish_odometry(fixture, 0.0, 0.0);
+      fixture.publish("/trajectory", straight(fixture.now(), 6), rtgnav::TransientLocalQoS(1));
+      fixture.advance(100ms);
+      EXPECT_TRUE(status.wait_until([](const auto& s) { return s.trajectory_id() == 6; }, 1s));
+    }
     const rtgnav::Time taken = fixture.now(), start = taken - rtgnav::Duration::from_seconds(3.0);
     fixture.publish("/trajectory", straight(start, 7), rtgnav::TransientLocalQoS(1));
     for (int tick = 0; tick < 10; ++tick) {
       publish_odometry(fixture, line_x(1.0), 0.0);
       fixture.advance(10ms);
     }
+    EXPECT_TRUE(status.wait_until([](const auto& s) { return s.trajectory_id() == 7; }, 1s));
     const auto [v_m_s, stamp] = reference_speed_of_the_first_step_after(status, taken);
     return std::make_pair(v_m_s, (stamp - start).seconds());
   };
-  EXPECT_NEAR(reference_speed_on_taking_it(0.5).first, line_v(1.0), 0.01) << "v(3 s) = " << line_v(3.0);
-  const auto [ran_on_v, ran_on_s] = reference_speed_on_taking_it(10.0);  // not that old: from 3 s in
+  for (const auto [odometry_gap_s, after_another] : {std::make_pair(10.0, false), std::make_pair(0.5, true)}) {
+    const double v = reference_speed_on_taking_it(odometry_gap_s, after_another).first;
+    EXPECT_GE(v, line_v(1.0) - 1e-9) << "v(3 s) = " << line_v(3.0) << "; after another: " << after_another;
+    EXPECT_LE(v, line_v_resumed_from(1.0)) << "v(3 s) = " << line_v(3.0) << "; after another: " << after_another;
+  }
+  const auto [ran_on_v, ran_on_s] = reference_speed_on_taking_it(10.0, true);  // neither
   EXPECT_NEAR(ran_on_v, line_v(ran_on_s), 1e-6) << "v(1 s) = " << line_v(1.0);
+  EXPECT_GT(ran_on_s, 3.0);
+}
+
+// After a resume the reference runs on at the rover's pace until the rover is up to its
+// speed: taken up 2.5 s into a trajectory that began 3 s ago, the rover standing, it waits
+// there (the speed asked stays v(2.5 s)); with the rover at half the reference's speed it
+// moves on at about half the clock's rate, 0.2-0.25 s of reference time in 0.5 s (on the
+// clock it would be 3.5 s in by then).
+TEST(NmpcTrackerComponent, AfterAResumeTheReferenceWaitsForTheRoverToComeUpToSpeed) {
+  ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", untimed());
+  auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
+  const rtgnav::Time taken = fixture.now();
+  fixture.publish("/trajectory", straight(taken - rtgnav::Duration::from_seconds(3.0), 8), rtgnav::TransientLocalQoS(1));
+  auto reference_speeds_while = [&](double v_m_s) {
+    const rtgnav::Time from = fixture.now();
+    double x_m = line_x(2.5);
+    for (int tick = 0; tick < 50; ++tick) {
+      publish_odometry(fixture, x_m += v_m_s * 0.01, v_m_s);
+      fixture.advance(10ms);
+    }
+    const rtgnav::Time last_step = fixture.now() - rtgnav::Duration::from_seconds(0.05);
+    EXPECT_TRUE(status.wait_until([&](const auto& s) { return rtgnav::Time(s.header().stamp()) >= last_step; }, 1s));
+    std::vector<double> speeds;
+    for (const auto& s : status.all()) {
+      if (rtgnav::Time(s->header().stamp()) > from && s->source() == Tracking::SOURCE_SOLVED) {
+        speeds.push_back(s->commanded_speed_m_s() - s->speed_error_m_s());
+      }
+    }
+    return speeds;
+  };
+  const std::vector<double> standing = reference_speeds_while(0.0);
+  ASSERT_GE(standing.size(), 8u);
+  for (double v : standing) {
+    EXPECT_EQ(v, standing.front()) << "waiting";
+    EXPECT_GE(v, line_v(2.5) - 1e-9);
+    EXPECT_LE(v, line_v_resumed_from(2.5));
+  }
+  const std::vector<double> at_half_speed = reference_speeds_while(0.5 * line_v(2.5));
+  ASSERT_GE(at_half_speed.size(), 8u);
+  EXPECT_GT(at_half_speed.back(), line_v(2.5 + 0.2));
+  EXPECT_LT(at_half_speed.back(), line_v(2.5 + 0.25)) << "v(3.5 s) = " << line_v(3.5);
 }
 
 // With command_rate_hz, /cmd_vel comes at that rate from each step's plan: at a control step

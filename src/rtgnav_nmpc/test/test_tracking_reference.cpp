@@ -22,15 +22,22 @@ double minimum_jerk_x(double t_s) {
 TEST(TrackingReference, NearestTimeIsWhenTheLinePassesThePointAbeam) {
   const SplineReference reference = straight_line();
   for (double t_s : {2.0, 3.7, 5.0, 8.25}) {
-    // 0.4 m to the side of where the reference is at t_s: nearest at t_s, to the 10 ms sampling.
+    // 0.4 m to the side of where the reference is at t_s: nearest at t_s, to the 10 ms
+    // sampling (no tolerance: the line passes at up to 0.94 m/s, 1 cm in 11 ms).
     const Eigen::Vector2d beside(minimum_jerk_x(t_s), 0.4);
-    EXPECT_NEAR(rtgnav::nmpc::nearest_time(reference, beside, 0.0, 10.0), t_s, 0.01) << t_s;
+    EXPECT_NEAR(rtgnav::nmpc::nearest_time(reference, beside, 0.0, 10.0, 0.01, 0.0), t_s, 0.01) << t_s;
   }
-  // Outside the window: its nearest edge.
-  EXPECT_DOUBLE_EQ(rtgnav::nmpc::nearest_time(reference, {minimum_jerk_x(2.0), 0.0}, 3.0, 6.0), 3.0);
+  // Outside the window: its nearest edge (no tolerance); with 1 cm, the last sample within
+  // 1 cm of it: x(3.01) - x(3) = 0.0066 m, x(3.02) - x(3) = 0.0133 m.
+  EXPECT_DOUBLE_EQ(rtgnav::nmpc::nearest_time(reference, {minimum_jerk_x(2.0), 0.0}, 3.0, 6.0, 0.01, 0.0), 3.0);
+  EXPECT_NEAR(rtgnav::nmpc::nearest_time(reference, {minimum_jerk_x(2.0), 0.0}, 3.0, 6.0), 3.01, 1e-9);
   EXPECT_NEAR(rtgnav::nmpc::nearest_time(reference, {minimum_jerk_x(8.0), 0.0}, 3.0, 6.0), 6.0, 1e-9);
   // At rest at the end after 10 s: every later sample is as near, the last one is taken.
   EXPECT_NEAR(rtgnav::nmpc::nearest_time(reference, {5.0, 0.0}, 8.0, 12.0), 12.0, 1e-9);
+  // At the start, the line setting off: within 1 cm of it until x(t) = 0.01 m, at t = 0.6031 s
+  // (bisection on the closed form); the last sample within is 0.60 s.
+  EXPECT_NEAR(rtgnav::nmpc::nearest_time(reference, {0.0, 0.0}, 0.0, 3.0), 0.60, 1e-9);
+  EXPECT_NEAR(rtgnav::nmpc::nearest_time(reference, {0.0, 0.0}, 0.0, 3.0, 0.01, 0.0), 0.0, 1e-9);
 }
 
 }  // namespace

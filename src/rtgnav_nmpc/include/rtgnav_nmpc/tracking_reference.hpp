@@ -33,9 +33,10 @@ class SplineReference : public TrackingReference {
 };
 
 // The time in [from_s, to_s] at which the reference passes nearest `position_m` (x, y),
-// sampled every step_s (the last of equal ones: the end of a wait): where a rover that was
-// on its own for a while, its odometry cut off, is on its reference.
+// sampled every step_s; of the samples within tolerance_m of the nearest, the last (the
+// end of a wait; a rover at the start of a trajectory that is only setting off): where a
+// rover that was on its own for a while, its odometry cut off, is on its reference.
 double nearest_time(const TrackingReference& reference, const Eigen::Vector2d& position_m, double from_s, double to_s,
-                    double step_s = 0.01);
+                    double step_s = 0.01, double tolerance_m = 0.01);
 
 }  // namespace rtgnav::nmpc
