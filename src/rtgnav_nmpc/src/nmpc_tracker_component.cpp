@@ -15,10 +15,10 @@
 // holding the last one's speed (real time: a rover slowing on a climb lost that
 // deceleration's credit, 4-12 W over the cap; docs/nmpc_real_time.md). When odometry
 // comes again after a gap of odometry_gap_s or more (a link cut: the simulator's deadman
-// braked the rover meanwhile), or a trajectory is taken that began longer ago (a respawned
-// controller, the planner's transient-local one), the reference is taken up where the
-// rover is on it, not raced back onto where it ran on to, and runs on at the rover's pace
-// until the rover is up to its speed.
+// braked the rover meanwhile), or a trajectory is taken that began longer ago, or this
+// controller's first one began before now (respawned: the planner's transient-local one),
+// the reference is taken up where the rover is on it, not raced back onto where it ran on
+// to, and runs on at the rover's pace until the rover is up to its speed.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -297,10 +297,10 @@ class NmpcTrackerComponent : public Node {
 
   // The rover was on its own for a while: odometry came again after a gap (a link cut: the
   // simulator's deadman stopped it if longer than its timeout), or this controller takes up
-  // a trajectory that began a while ago (respawned). The reference ran on meanwhile; from
-  // there the NMPC raced back 1-2 m at v_max on a climb, its solves failing at the cap
-  // (real time: 203.2 W). It resumes where the rover is on it: the time it passes nearest,
-  // searched from `from` (a gap before the last odometry; a trajectory's start) to now.
+  // a trajectory that began a while ago, or its first (respawned). The reference ran on
+  // meanwhile; from there the NMPC raced back 1-2 m at v_max on a climb, its solves failing
+  // at the cap (real time: 203.2 W). It resumes where the rover is on it: the time it passes
+  // nearest, searched from `from` (a gap before the last odometry; a trajectory's start) to now.
   struct Resume {
     Time from;
     std::string why;
