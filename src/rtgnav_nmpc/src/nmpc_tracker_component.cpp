@@ -146,10 +146,12 @@ class NmpcTrackerComponent : public Node {
         throw std::invalid_argument("it ended " + std::to_string(ended_s) + " s ago");
       }
       pending_.reset();
+      // A replan that starts ahead of the rover on the trajectory it follows: that one until
+      // then (at rest at the new start meanwhile would be a stop). It continues the planner's
+      // timing of that one: its start is put back as far as a resume put that one back.
+      // (One that starts before now, from the odometry, is where the rover was: tracked now.)
       if (reference_ && start > now()) {
-        // A replan that starts ahead of the rover on the trajectory it follows: that one
-        // until then (at rest at the new start meanwhile would be a stop).
-        pending_.emplace(Pending{nmpc::SplineReference(std::move(spline)), start, message.trajectory_id()});
+        pending_.emplace(Pending{nmpc::SplineReference(std::move(spline)), start + shift_, message.trajectory_id(), shift_});
         return;
       }
       track(nmpc::SplineReference(std::move(spline)), start, message.trajectory_id());
@@ -162,15 +164,23 @@ class NmpcTrackerComponent : public Node {
     }
   }
 
-  void track(nmpc::SplineReference reference, Time start, uint32_t id) {
+  // `continued`: a pending replan that continues the trajectory before, with how far its
+  // start was put back from the message's.
+  void track(nmpc::SplineReference reference, Time start, uint32_t id, std::optional<Duration> continued = {}) {
     reference_.emplace(std::move(reference));
     start_ = start;
+    shift_ = continued.value_or(Duration(0));
     trajectory_id_ = id;
     controller_->reset();  // a new problem: no warm start from the old one (inputs continue)
     RTGNAV_INFO(get_logger(), "tracking trajectory %u (%.1f s)", trajectory_id_, reference_->duration_s());
-    // One that began a while ago, or this controller's first (respawned, it cannot know the
-    // rover followed it since its start): taken up where the rover is on it. A replan starts
-    // from the odometry or ahead on the last trajectory.
+    // A continued replan goes on as the one before did (a resume pending, the wait for the
+    // rover). Any other that began more than odometry_gap_s ago, or this controller's first
+    // (respawned, it cannot know the rover followed it since its start), is taken up where
+    // the rover is on it; a replan from the odometry starts where the rover was.
+    if (continued) {
+      tracked_before_ = true;
+      return;
+    }
     const double began_s = (now() - start).seconds();
     resume_.reset();
     waiting_for_the_rover_ = false;
@@ -310,10 +320,10 @@ class NmpcTrackerComponent : public Node {
     const double from_s = std::clamp((resume.from - start_).seconds(), 0.0, std::max(now_s, 0.0));
     const Eigen::Vector3d here = odometry_pose(*odom_).pose;
     const double resumed_s = nmpc::nearest_time(*reference_, here.head<2>(), from_s, std::max(from_s, now_s));
-    if (resumed_s >= now_s) return;
+    if (now_s - resumed_s < controller_->config().nmpc.dt_s) return;  // on it, to a control step
     waiting_for_the_rover_ = true;
     last_waited_ = now();
-    start_ = start_ + Duration::from_seconds(now_s - resumed_s);
+    put_the_reference_back(Duration::from_seconds(now_s - resumed_s));
     controller_->reset();
     RTGNAV_WARN(get_logger(), "%s: the reference resumes at the rover, %.2f s back", resume.why.c_str(),
                 now_s - resumed_s);
@@ -331,13 +341,23 @@ class NmpcTrackerComponent : public Node {
     last_waited_ = time;
     const double reference_m_s = reference_->at((time - start_).seconds()).v_m_s;
     const OdometryPose here = odometry_pose(*odom_);
-    const double rover_m_s = odom_->twist().twist().linear().x() * std::cos(here.angles.pitch_rad);
+    double rover_m_s = odom_->twist().twist().linear().x() * std::cos(here.angles.pitch_rad);
+    if (!std::isfinite(rover_m_s)) rover_m_s = 0;  // bad odometry: the step stops the rover
     if (rover_m_s >= reference_m_s - kUpToSpeed_m_s) {
       waiting_for_the_rover_ = false;
       RTGNAV_INFO(get_logger(), "the rover is up to its reference's speed (%.2f m/s) again", reference_m_s);
       return;
     }
-    start_ = start_ + Duration::from_seconds(waited_s * (1.0 - std::clamp(rover_m_s / reference_m_s, 0.0, 1.0)));
+    const double behind = 1.0 - std::clamp(rover_m_s / reference_m_s, 0.0, 1.0);  // of the time waited
+    put_the_reference_back(Duration::from_seconds(waited_s * behind));
+  }
+  void put_the_reference_back(Duration by) {
+    start_ = start_ + by;
+    shift_ = shift_ + by;
+    if (pending_) {
+      pending_->start = pending_->start + by;
+      pending_->shift = pending_->shift + by;
+    }
   }
   static constexpr double kUpToSpeed_m_s = 0.02;
 
@@ -346,7 +366,7 @@ class NmpcTrackerComponent : public Node {
     if (pending_ && now() >= pending_->start) {
       Pending next = std::move(*pending_);
       pending_.reset();
-      track(std::move(next.reference), next.start, next.id);
+      track(std::move(next.reference), next.start, next.id, next.shift);
     }
     if (waiting_for_the_rover_ && reference_ && odom_) let_the_reference_wait_for_the_rover();
     if (resume_ && reference_ && odom_) {
@@ -422,14 +442,16 @@ class NmpcTrackerComponent : public Node {
   std::optional<Resume> resume_;  // at the next control step with odometry
   bool waiting_for_the_rover_ = false;  // since the last resume, until the rover is up to speed
   bool tracked_before_ = false;
+  Duration shift_{0};  // start_ put back from the message's start by resumes and waits
   Time last_waited_;
   SilenceWatch power_status_;
   bool nominal_fallback_ = false;
   std::optional<nmpc::SplineReference> reference_;
   struct Pending {
     nmpc::SplineReference reference;
-    Time start;
+    Time start;  // as the message's, put back by `shift`
     uint32_t id;
+    Duration shift;
   };
   std::optional<Pending> pending_;  // the next trajectory, until its start
   Time start_;

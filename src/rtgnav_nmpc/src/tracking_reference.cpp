@@ -20,18 +20,18 @@ ReferencePoint SplineReference::at(double t_s) const {
 
 double nearest_time(const TrackingReference& reference, const Eigen::Vector2d& position_m, double from_s, double to_s,
                     double step_s, double tolerance_m) {
-  const int samples = std::max(0, int(std::ceil((to_s - from_s) / step_s)));
+  if (!(to_s > from_s) || !(step_s > 0)) return from_s;  // empty (or NaN) window
+  const int samples = int(std::ceil((to_s - from_s) / step_s));
   std::vector<std::pair<double, double>> distances;  // (t, m)
-  double nearest_m = INFINITY;
+  size_t nearest = 0;
   for (int i = 0; i <= samples; ++i) {
     const double t = std::min(from_s + i * step_s, to_s);
     distances.emplace_back(t, (reference.at(t).pose.head<2>() - position_m).norm());
-    nearest_m = std::min(nearest_m, distances.back().second);
+    if (distances.back().second < distances[nearest].second) nearest = distances.size() - 1;
   }
-  for (auto it = distances.rbegin(); it != distances.rend(); ++it) {
-    if (it->second <= nearest_m + tolerance_m) return it->first;
-  }
-  return from_s;  // NaN distances throughout
+  size_t last = nearest;
+  while (last + 1 < distances.size() && distances[last + 1].second <= distances[nearest].second + tolerance_m) ++last;
+  return distances[last].first;
 }
 
 }  // namespace rtgnav::nmpc

@@ -410,6 +410,33 @@ TEST(NmpcTrackerComponent, AfterAResumeTheReferenceWaitsForTheRoverToComeUpToSpe
   EXPECT_LT(at_half_speed.back(), line_v(2.5 + 0.25)) << "v(3.5 s) = " << line_v(3.5);
 }
 
+// A replan that continues the trajectory (it starts ahead on it, later) is timed as the
+// planner timed the one before, so it is put back as far as a resume put that one back:
+// taken up 0.5 s back, with the rover at once at the reference's speed (no wait), a replan
+// that starts 0.3 s on takes over 0.8 s on, not at its own start.
+TEST(NmpcTrackerComponent, AReplanStartingLaterIsPutBackAsFarAsTheResumePutTheTrajectoryBack) {
+  ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", untimed());
+  auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
+  fixture.publish("/trajectory", straight(fixture.now() - rtgnav::Duration::from_seconds(3.0), 8),
+                  rtgnav::TransientLocalQoS(1));
+  double x_m = line_x(2.5);
+  const double v_m_s = line_v_resumed_from(2.5) + 0.03;  // up to the reference's speed
+  auto drive = [&](std::chrono::milliseconds duration) {
+    for (int tick = 0; tick < duration.count() / 10; ++tick) {
+      publish_odometry(fixture, x_m += v_m_s * 0.01, v_m_s);
+      fixture.advance(10ms);
+    }
+    const rtgnav::Time last_step = fixture.now() - rtgnav::Duration::from_seconds(0.05);
+    EXPECT_TRUE(status.wait_until([&](const auto& s) { return rtgnav::Time(s.header().stamp()) >= last_step; }, 1s));
+    return status.last()->trajectory_id();
+  };
+  drive(100ms);
+  const rtgnav::Time taken = fixture.now();
+  fixture.publish("/trajectory", straight(taken + rtgnav::Duration::from_seconds(0.3), 9), rtgnav::TransientLocalQoS(1));
+  EXPECT_EQ(drive(600ms), 8u) << "0.3 s past the replan's own start: not yet";
+  EXPECT_EQ(drive(500ms), 9u) << "0.5 s later: taken over";
+}
+
 // With command_rate_hz, /cmd_vel comes at that rate from each step's plan: at a control step
 // its own command (the plan's input at the step's end, command_lead_s = one step on), and
 // between steps the plan's speed 50 ms on, a ramp from one step's command to the next.

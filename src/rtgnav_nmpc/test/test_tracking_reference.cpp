@@ -1,6 +1,8 @@
 // TrackingReference against the minimum-jerk line in closed form.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "rtgnav_nmpc/tracking_reference.hpp"
 
 namespace {
@@ -38,6 +40,28 @@ TEST(TrackingReference, NearestTimeIsWhenTheLinePassesThePointAbeam) {
   // (bisection on the closed form); the last sample within is 0.60 s.
   EXPECT_NEAR(rtgnav::nmpc::nearest_time(reference, {0.0, 0.0}, 0.0, 3.0), 0.60, 1e-9);
   EXPECT_NEAR(rtgnav::nmpc::nearest_time(reference, {0.0, 0.0}, 0.0, 3.0, 0.01, 0.0), 0.0, 1e-9);
+}
+
+// Out along x at 1 m/s and back: x(t) = 5 - |t - 5|; it passes beside (1, 0.3) at 1 s and 9 s.
+class OutAndBack : public rtgnav::nmpc::TrackingReference {
+ public:
+  rtgnav::nmpc::ReferencePoint at(double t_s) const override {
+    rtgnav::nmpc::ReferencePoint point;
+    point.pose = {5.0 - std::abs(t_s - 5.0), 0.0, t_s < 5.0 ? 0.0 : M_PI};
+    point.v_m_s = 1.0;
+    return point;
+  }
+  double duration_s() const override { return 10.0; }
+};
+
+TEST(TrackingReference, NearestTimeIsTheFirstOfTwoPassesEquallyNearAndAnEmptyWindowItsStart) {
+  const OutAndBack reference;
+  EXPECT_NEAR(rtgnav::nmpc::nearest_time(reference, {1.0, 0.3}, 0.0, 10.0, 0.01, 0.0), 1.0, 1e-9);
+  EXPECT_NEAR(rtgnav::nmpc::nearest_time(reference, {1.0, 0.3}, 5.0, 10.0, 0.01, 0.0), 9.0, 1e-9);
+  // 1 cm of tolerance at 0.3 m beside: the run of samples within it ends 0.0787 m on, at 1.07 s.
+  EXPECT_NEAR(rtgnav::nmpc::nearest_time(reference, {1.0, 0.3}, 0.0, 10.0), 1.07, 1e-9);
+  EXPECT_EQ(rtgnav::nmpc::nearest_time(reference, {1.0, 0.3}, 4.0, 3.0), 4.0);
+  EXPECT_EQ(rtgnav::nmpc::nearest_time(reference, {1.0, 0.3}, 0.0, 3.0, 0.0), 0.0);
 }
 
 }  // namespace

@@ -112,7 +112,7 @@ class PlannerComponent : public Node {
           odom_ = std::move(odom);
           if (pending_goal_ && map_) {
             plan();
-          } else if (active_ && after_a_gap) {
+          } else if (active_ && after_a_gap && planned_time_s() < active_->duration()) {
             // Where the rover is, not where the trajectory went on to without it: from there
             // the controller raced back 1-2 m at v_max on a climb (real time: over the cap).
             RTGNAV_INFO(get_logger(), "replanning: odometry again after %.2f s without", gap_s);

@@ -306,22 +306,23 @@ TEST(PlannerComponent, AReplanFromOdometryStartsAtTheOdometrysStamp) {
 
 // A link cut: odometry on the trajectory, then none for more than replan_odometry_gap_s
 // (0.5 s): the rover was on its own, and the planner replans from the odometry when it
-// comes again, though the rover is on the trajectory. A shorter gap is no reason.
+// comes again (0.2 m beside the trajectory and standing: within replan_tracking_error_m, so
+// a replan ahead on the trajectory would start on it, moving). A shorter gap is no reason.
 TEST(PlannerComponent, OdometryAgainAfterAGapIsAReplanFromIt) {
   for (const double gap_s : {0.3, 0.8}) {
     PlannedOnOpenGround planned;
     auto& [fixture, trajectory, status, open] = planned;
     ASSERT_TRUE(trajectory.wait_for(1, 2s));
     const auto first = *trajectory.last();
-    auto on_the_trajectory = [&] {
-      auto odom = at(x_derivative(first, (fixture.now() - rtgnav::Time(first.start_time())).seconds(), 0), 4);
+    auto beside_the_trajectory = [&](double y_m) {
+      auto odom = at(x_derivative(first, (fixture.now() - rtgnav::Time(first.start_time())).seconds(), 0), y_m);
       odom.header().stamp(fixture.now().to_msg());
       return odom;
     };
     fixture.advance(2s);
-    fixture.publish("/odom", on_the_trajectory(), rtgnav::SensorDataQoS());
+    fixture.publish("/odom", beside_the_trajectory(4.0), rtgnav::SensorDataQoS());
     fixture.advance(std::chrono::milliseconds(int(gap_s * 1000)));
-    const auto resumed = on_the_trajectory();
+    const auto resumed = beside_the_trajectory(4.2);
     fixture.publish("/odom", resumed, rtgnav::SensorDataQoS());
     fixture.advance(100ms);
     if (gap_s < 0.5) {
@@ -332,6 +333,8 @@ TEST(PlannerComponent, OdometryAgainAfterAGapIsAReplanFromIt) {
     const auto& replanned = *trajectory.last();
     EXPECT_NEAR(seconds(replanned.start_time()), seconds(resumed.header().stamp()), 1e-6);
     EXPECT_NEAR(replanned.coefficients_x()[0], resumed.pose().pose().position().x(), 1e-6) << "from the odometry";
+    EXPECT_NEAR(replanned.coefficients_y()[0], 4.2, 1e-6) << "from the odometry, not on the trajectory";
+    EXPECT_NEAR(replanned.coefficients_x()[1], 0.0, 1e-9) << "standing, as the odometry says";
   }
 }
 

@@ -33,9 +33,10 @@ class SplineReference : public TrackingReference {
 };
 
 // The time in [from_s, to_s] at which the reference passes nearest `position_m` (x, y),
-// sampled every step_s; of the samples within tolerance_m of the nearest, the last (the
-// end of a wait; a rover at the start of a trajectory that is only setting off): where a
-// rover that was on its own for a while, its odometry cut off, is on its reference.
+// sampled every step_s: the nearest sample, or the last one after it in the run of samples
+// within tolerance_m of it (the end of a wait; a rover at the start of a trajectory that is
+// only setting off): where a rover that was on its own for a while is on its reference. A
+// later pass near the same place (a loop) is not taken. from_s for an empty window.
 double nearest_time(const TrackingReference& reference, const Eigen::Vector2d& position_m, double from_s, double to_s,
                     double step_s = 0.01, double tolerance_m = 0.01);
 
