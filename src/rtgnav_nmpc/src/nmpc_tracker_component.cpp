@@ -151,7 +151,8 @@ class NmpcTrackerComponent : public Node {
       // timing of that one: its start is put back as far as a resume put that one back.
       // (One that starts before now, from the odometry, is where the rover was: tracked now.)
       if (reference_ && start > now()) {
-        pending_.emplace(Pending{nmpc::SplineReference(std::move(spline)), start + shift_, message.trajectory_id(), shift_});
+        pending_.emplace(
+            Pending{nmpc::SplineReference(std::move(spline)), start + shift_, message.trajectory_id(), shift_});
         return;
       }
       track(nmpc::SplineReference(std::move(spline)), start, message.trajectory_id());

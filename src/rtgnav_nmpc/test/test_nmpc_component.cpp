@@ -379,7 +379,8 @@ TEST(NmpcTrackerComponent, AfterAResumeTheReferenceWaitsForTheRoverToComeUpToSpe
   ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", untimed());
   auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
   const rtgnav::Time taken = fixture.now();
-  fixture.publish("/trajectory", straight(taken - rtgnav::Duration::from_seconds(3.0), 8), rtgnav::TransientLocalQoS(1));
+  fixture.publish("/trajectory", straight(taken - rtgnav::Duration::from_seconds(3.0), 8),
+                  rtgnav::TransientLocalQoS(1));
   auto reference_speeds_while = [&](double v_m_s) {
     const rtgnav::Time from = fixture.now();
     double x_m = line_x(2.5);
@@ -432,7 +433,8 @@ TEST(NmpcTrackerComponent, AReplanStartingLaterIsPutBackAsFarAsTheResumePutTheTr
   };
   drive(100ms);
   const rtgnav::Time taken = fixture.now();
-  fixture.publish("/trajectory", straight(taken + rtgnav::Duration::from_seconds(0.3), 9), rtgnav::TransientLocalQoS(1));
+  fixture.publish("/trajectory", straight(taken + rtgnav::Duration::from_seconds(0.3), 9),
+                  rtgnav::TransientLocalQoS(1));
   EXPECT_EQ(drive(600ms), 8u) << "0.3 s past the replan's own start: not yet";
   EXPECT_EQ(drive(500ms), 9u) << "0.5 s later: taken over";
 }
