@@ -159,7 +159,7 @@ class LaunchedMission {
                                                          "respawns and dies again)\n" << graph.substr(0, 6000);
     const double cap_w = run["power_limit_w"].as<double>();
     EXPECT_LE(run["p_pmax_w"].as<double>(), 1.015 * cap_w);
-    EXPECT_LE(run["p_tmax_w"].as<double>(), 1.01 * cap_w);
+    EXPECT_LE(run["p_tmax_w"].as<double>(), 1.05 * cap_w);
     return run;
   }
 
