@@ -32,6 +32,13 @@ rtgnav_testing::FixtureOptions untimed() {
   return options;
 }
 
+// untimed() with one parameter more.
+rtgnav_testing::FixtureOptions untimed_with(const char* name, double value) {
+  rtgnav_testing::FixtureOptions options = untimed();
+  options.parameters.emplace_back(name, value);
+  return options;
+}
+
 // Rest to rest from (0, 0) to (5, 0) in 10 s, starting at `start`.
 rtgnav_msgs::msg::SplineTrajectory straight(rtgnav::Time start, uint32_t id) {
   rtgnav::planner::BoundaryState<3> from, to;
@@ -233,9 +240,7 @@ TEST(NmpcTrackerComponent, PowerAwareBiasPairsEachPowerSampleWithTheMotionOfItsT
 // last commands (the lag allowance out of the way) the controller ramps on past them.
 TEST(NmpcTrackerComponent, SolvesFromTheWheelsSpeedWhileTheyLagItsCommands) {
   auto commands_with_the_wheels_held = [](double lag_threshold_m_s) {
-    auto options = untimed();
-    options.parameters.emplace_back("speed_lag_threshold_m_s", lag_threshold_m_s);
-    ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", options);
+    ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", untimed_with("speed_lag_threshold_m_s", lag_threshold_m_s));
     auto& cmd = fixture.record<geometry_msgs::msg::Twist>("/cmd_vel");
     // The rover 1 m behind the trajectory's start: the controller wants to speed up.
     fixture.publish("/trajectory", straight(fixture.now(), 4), rtgnav::TransientLocalQoS(1));
@@ -304,12 +309,10 @@ std::pair<double, rtgnav::Time> reference_speed_of_the_first_step_after(
 // A link cut: odometry along the straight line's first 2 s, then none for 1 s (the rover,
 // on its own, stopped by the simulator's deadman 0.2 s further on). When it comes again,
 // the reference resumes where the rover is on it: the first step asks the line's speed at
-// 2.2 s, not at 3 s on.
+// 2.2 s (to 1 cm on: nearest_time's tolerance), not at 3 s on.
 TEST(NmpcTrackerComponent, AfterAnOdometryGapTheReferenceResumesWhereTheRoverIs) {
   auto reference_speed_after_the_gap = [](double odometry_gap_s) {
-    auto options = untimed();
-    options.parameters.emplace_back("odometry_gap_s", odometry_gap_s);
-    ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", options);
+    ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", untimed_with("odometry_gap_s", odometry_gap_s));
     auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
     const rtgnav::Time start = fixture.now();
     fixture.publish("/trajectory", straight(start, 6), rtgnav::TransientLocalQoS(1));
@@ -340,9 +343,7 @@ TEST(NmpcTrackerComponent, AfterAnOdometryGapTheReferenceResumesWhereTheRoverIs)
 // rover) or began more than odometry_gap_s ago; tracked from 3 s in otherwise.
 TEST(NmpcTrackerComponent, ATrajectoryThatBeganLongAgoIsTakenUpWhereTheRoverIs) {
   auto reference_speed_on_taking_it = [](double odometry_gap_s, bool after_another) {
-    auto options = untimed();
-    options.parameters.emplace_back("odometry_gap_s", odometry_gap_s);
-    ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", options);
+    ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", untimed_with("odometry_gap_s", odometry_gap_s));
     auto& status = fixture.record<rtgnav_msgs::msg::TrackingStatus>("/nmpc_tracker/status");
     if (after_another) {
       publish_odometry(fixture, 0.0, 0.0);
@@ -480,10 +481,8 @@ TEST(NmpcTrackerComponent, StreamsCommandsFromEachStepsPlanBetweenSteps) {
 }
 
 TEST(NmpcTrackerComponent, RefusesAStreamSlowerThanItsControlSteps) {
-  auto options = untimed();
-  options.parameters.emplace_back("command_rate_hz", 10.0);
   try {
-    ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", options);
+    ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", untimed_with("command_rate_hz", 10.0));
     ADD_FAILURE() << "accepted command_rate_hz 10 with control_rate_hz 20";
   } catch (const std::exception& error) {
     EXPECT_NE(std::string(error.what()).find("command_rate_hz"), std::string::npos) << error.what();
