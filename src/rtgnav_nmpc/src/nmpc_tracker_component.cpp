@@ -341,8 +341,7 @@ class NmpcTrackerComponent : public Node {
     const double waited_s = (time - last_waited_).seconds();
     last_waited_ = time;
     const double reference_m_s = reference_->at((time - start_).seconds()).v_m_s;
-    const OdometryPose here = odometry_pose(*odom_);
-    double rover_m_s = odom_->twist().twist().linear().x() * std::cos(here.angles.pitch_rad);
+    double rover_m_s = last_end_speed_.x();  // projected, at the last odometry
     if (!std::isfinite(rover_m_s)) rover_m_s = 0;  // bad odometry: the step stops the rover
     if (rover_m_s >= reference_m_s - kUpToSpeed_m_s) {
       waiting_for_the_rover_ = false;
