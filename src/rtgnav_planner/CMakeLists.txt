@@ -14,7 +14,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # Debian coinor-libipop
 
 add_library(rtgnav_planner SHARED src/path_search.cpp src/quintic_spline.cpp src/trajectory_evaluation.cpp
   src/trajectory_optimizer.cpp src/planner.cpp src/distance_field.cpp src/energy_budget.cpp
-  src/ipopt_minimizer.cpp src/corridor_check.cpp)
+  src/ipopt_minimizer.cpp src/ipopt_clock.cpp src/corridor_check.cpp)
 add_library(rtgnav_planner::rtgnav_planner ALIAS rtgnav_planner)
 target_include_directories(rtgnav_planner PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")

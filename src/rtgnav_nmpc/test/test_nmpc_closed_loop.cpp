@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "rtgnav_nmpc/nmpc_controller.hpp"
+#include "rtgnav_planner/ipopt_clock.hpp"
 #include "rtgnav_planner/planner.hpp"
 #include "rtgnav_power/motion_power.hpp"
 #include "rtgnav_sim/rover_kinematics.hpp"
@@ -209,6 +210,20 @@ TEST(NmpcController, ASolveWithoutAFallbackHasTheColdDeadline) {
     const auto out = controller.step(start, eight, 0.05 * double(i), nmpc::angles_on(mapper));
     EXPECT_EQ(int(out.source), int(expected[i])) << "step " << i << ": " << out.warning;
   }
+}
+
+// The controller's Ipopt reads rtgnav's user-space clock (rtgnav_planner's ipopt_clock.cpp),
+// not getrusage(), through librtgnav_nmpc's own link to libipopt too.
+TEST(NmpcController, ItsIpoptReadsTheUserSpaceClock) {
+  const terrain::TerrainGrid map = ground(0.0);
+  const terrain::SurfaceMapper mapper(map);
+  nmpc::NmpcController controller(generous_deadline());
+  const FigureEight eight(3.0, 40.0, 8.0);
+  const long before = planner::ipopt_clock_reads();
+  const auto out = controller.step(eight.at(0).pose, eight, 0.0, nmpc::angles_on(mapper));
+  ASSERT_EQ(int(out.source), int(nmpc::CommandSource::Solved)) << out.warning;
+  ASSERT_GT(out.iterations, 0);
+  EXPECT_GT(planner::ipopt_clock_reads() - before, 2L * out.iterations);
 }
 
 // An infeasible bound (a cap below the base load) injected mid-run: the controller follows

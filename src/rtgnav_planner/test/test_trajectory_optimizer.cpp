@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "rtgnav_planner/ipopt_clock.hpp"
 #include "rtgnav_planner/trajectory_evaluation.hpp"
 #include "rtgnav_planner/trajectory_optimizer.hpp"
 
@@ -141,6 +142,21 @@ TEST(TrajectoryOptimizer, IpoptMinimisesTheSameObjective) {
   EXPECT_TRUE(ipopt.within_cap);
   EXPECT_GE(ipopt.dense_peak_w, 0.97 * 200.0);
   EXPECT_THROW(planner::parse_solver("newton"), std::invalid_argument);
+}
+
+// Ipopt times each step of each iteration: with ipopt_clock.cpp's definitions in force it
+// reads rtgnav's clock (several times an iteration), not getrusage().
+TEST(TrajectoryOptimizer, IpoptReadsTheUserSpaceClock) {
+  const auto grid = ground([](double, double) { return 0.0; });
+  const terrain::SurfaceMapper terrain(grid);
+  OptimizerConfig config;
+  config.solver = OptimizerConfig::Solver::Ipopt;
+  const long before = planner::ipopt_clock_reads();
+  const auto once = planner::optimize_trajectory(straight(5, 15, 3, 0.6), terrain, power::PowerConfig{}, config);
+  const long reads = planner::ipopt_clock_reads() - before;
+  std::printf("ipopt: %ld clock reads in %d iterations\n", reads, once.iterations);
+  ASSERT_GT(once.iterations, 0);
+  EXPECT_GT(reads, 2L * once.iterations);
 }
 
 }  // namespace
