@@ -22,6 +22,7 @@ add_library(rtgnav_core SHARED
   src/fresh_participant_id.cpp
   src/executor.cpp
   src/graph.cpp
+  src/heap_policy.cpp
   src/humble_discovery_info_type.cpp
   src/install_prefixes.cpp
   src/intra_process.cpp

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "rtgnav_core/executor.hpp"
+#include "rtgnav_core/heap_policy.hpp"
 #include "rtgnav_core/install_prefixes.hpp"
 
 namespace rtgnav {
@@ -111,6 +112,7 @@ std::shared_ptr<Node> load_component(const std::string& class_name, const NodeOp
 }
 
 int run_component_main(const std::string& class_name, int argc, char** argv) {
+  keep_freed_heap_memory();
   try {
     ContextOptions context_options;
     context_options.arguments.assign(argv + 1, argv + argc);

@@ -22,6 +22,7 @@
 
 #include "rtgnav_core/component.hpp"
 #include "rtgnav_core/executor.hpp"
+#include "rtgnav_core/heap_policy.hpp"
 #include "rtgnav_core/yaml_text.hpp"
 
 namespace {
@@ -108,6 +109,7 @@ std::vector<std::pair<std::string, rtgnav::NodeOptions>> read_components_file(co
 }  // namespace
 
 int main(int argc, char** argv) {
+  rtgnav::keep_freed_heap_memory();
   try {
     rtgnav::ContextOptions context_options;
     context_options.arguments.assign(argv + 1, argv + argc);

@@ -4,7 +4,7 @@ include(GoogleTest)
 # Pure units: no DDS.
 add_executable(test_core_units test_names.cpp test_ros_args.cpp test_parameters.cpp test_message_yaml.cpp test_yaml_text.cpp test_silence_watch.cpp
   test_callback_list.cpp
-  test_security_settings.cpp)
+  test_security_settings.cpp test_heap_policy.cpp)
 target_link_libraries(test_core_units PRIVATE rtgnav_core GTest::gtest_main)
 gtest_discover_tests(test_core_units DISCOVERY_MODE PRE_TEST)
 

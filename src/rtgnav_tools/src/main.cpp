@@ -16,6 +16,8 @@
 //                   | generate_artifacts -k DIR [-p POLICY.xml] [-e /name] | list_enclaves DIR
 #include <CLI/CLI.hpp>
 
+#include "rtgnav_core/heap_policy.hpp"
+
 #include "bench_endurance.hpp"
 #include "bench_nmpc.hpp"
 #include "mission_command.hpp"
@@ -29,6 +31,9 @@
 #include "topic_command.hpp"
 
 int main(int argc, char** argv) {
+  // Missions, benchmarks and tools alike: a scan, a map or a plan a cycle reuses the
+  // heap's memory instead of faulting fresh pages in (rtgnav_core/heap_policy.hpp).
+  rtgnav::keep_freed_heap_memory();
   CLI::App app{"rtgnav: energy-aware navigation for planetary rovers"};
   app.require_subcommand(1);
 
