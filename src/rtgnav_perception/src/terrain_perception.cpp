@@ -142,6 +142,8 @@ ScanResult TerrainPerception::add_scan(const PointCloudView& view, const Eigen::
   const Eigen::Vector2d map_min = map_.origin_m() - Eigen::Vector2d::Constant(map_.resolution_m() / 2);
   const Eigen::Vector2d map_max = map_min + map_.resolution_m() * Eigen::Vector2d(double(map_.cols()), double(map_.rows()));
   Eigen::Vector2d touched_min = origin.head<2>(), touched_max = origin.head<2>();
+  inserted_z_min_m_ = std::min(inserted_z_min_m_, origin.z());
+  inserted_z_max_m_ = std::max(inserted_z_max_m_, origin.z());
   for (const auto& p : thinned->points) {
     const Eigen::Vector3d w = sensor_pose * Eigen::Vector3d(p.x, p.y, p.z);
     if ((w.head<2>().array() < map_min.array()).any() || (w.head<2>().array() >= map_max.array()).any()) continue;
@@ -152,11 +154,15 @@ ScanResult TerrainPerception::add_scan(const PointCloudView& view, const Eigen::
     if (col < scan_top_.cols() && row < scan_top_.rows()) scan_top_(row, col) = std::max(scan_top_(row, col), float(w.z()));
     touched_min = touched_min.cwiseMin(w.head<2>());
     touched_max = touched_max.cwiseMax(w.head<2>());
+    inserted_z_min_m_ = std::min(inserted_z_min_m_, w.z());
+    inserted_z_max_m_ = std::max(inserted_z_max_m_, w.z());
   }
   result.points_inserted = world.size();
   octree_->tree.insertPointCloud(world, octomap::point3d(float(origin.x()), float(origin.y()), float(origin.z())),
                                  config_.max_insert_range_m, /*lazy_eval=*/true, /*discretize=*/true);
-  octree_->tree.updateInnerOccupancy();
+  // The inner nodes' occupancy is left as the lazy insertion leaves it: nothing here reads
+  // it (the columns iterate leaves, the .bt file records the structure and the leaves), and
+  // updateInnerOccupancy() would walk the whole tree after every scan.
   result.timings.insert_ms = elapsed_ms(start);
 
   start = Clock::now();
@@ -181,12 +187,11 @@ void TerrainPerception::update_columns(const Eigen::Vector2d& min_m, const Eigen
   // Recomputed from the tree: a column whose voxels were cleared loses its height.
   terrain::Layer tops = terrain::Layer::Constant(hi.y() - lo.y() + 1, hi.x() - lo.x() + 1,
                                                  -std::numeric_limits<float>::infinity());
-  double tree_min[3], tree_max[3];
-  octree_->tree.getMetricMin(tree_min[0], tree_min[1], tree_min[2]);
-  octree_->tree.getMetricMax(tree_max[0], tree_max[1], tree_max[2]);
-  const octomap::point3d box_min(float(corner.x() + lo.x() * res), float(corner.y() + lo.y() * res), float(tree_min[2]));
+  // Every leaf's voxel holds a point of an inserted ray: within one voxel of their heights.
+  const double z_min_m = inserted_z_min_m_ - res, z_max_m = inserted_z_max_m_ + res;
+  const octomap::point3d box_min(float(corner.x() + lo.x() * res), float(corner.y() + lo.y() * res), float(z_min_m));
   const octomap::point3d box_max(float(corner.x() + (hi.x() + 1) * res - 1e-4), float(corner.y() + (hi.y() + 1) * res - 1e-4),
-                                 float(tree_max[2]));
+                                 float(z_max_m));
   for (auto it = octree_->tree.begin_leafs_bbx(box_min, box_max), end = octree_->tree.end_leafs_bbx(); it != end; ++it) {
     if (!octree_->tree.isNodeOccupied(*it)) continue;
     // A pruned leaf may span several columns: its top covers each of them.

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -77,6 +78,10 @@ class TerrainPerception {
   terrain::Layer prior_elevation_;  // NaN where there is no prior
   terrain::Layer surface_;          // the surface within each column's top voxel, NaN if none
   terrain::Layer scan_top_;         // the highest return of the current scan per column
+  // The heights every ray inserted into the octree spans (origins and returns): bounds its
+  // leaves' z without OctoMap's getMetricMin/Max, which walk the whole tree after each scan.
+  double inserted_z_min_m_ = std::numeric_limits<double>::infinity();
+  double inserted_z_max_m_ = -std::numeric_limits<double>::infinity();
   uint64_t version_ = 0;
 };
 
