@@ -9,8 +9,8 @@
 #include "rtgnav_core/heap_policy.hpp"
 
 TEST(HeapPolicy, AFreedLargeBlockStaysInTheHeapForTheNextAllocation) {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "AddressSanitizer's allocator serves malloc here, not glibc's";
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "the sanitizer's allocator serves malloc here, not glibc's";
 #endif
   ASSERT_TRUE(rtgnav::keep_freed_heap_memory());
   const size_t size = size_t(8) << 20;  // glibc's default threshold, 128 KiB, would map it alone
