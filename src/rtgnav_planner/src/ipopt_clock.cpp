@@ -1,8 +1,8 @@
 // Ipopt 3.11 times every step of every iteration (TimedTask::Start and End) with its
 // CpuTime() and SysTime(), each a getrusage() system call: 14 % of the composed mission's
 // main thread (perf, lunar_paper, energy planner), more than MUMPS's factorisations. Ipopt
-// 3.14 can switch the statistics off ("timing_statistics no"); 3.11 cannot, and Debian 12
-// has 3.11. rtgnav never reads them, and its deadlines are its own steady_clock checks.
+// 3.14 can switch the statistics off (TimingStatistics::DisableTimes); 3.11 cannot, and
+// Debian 12 has 3.11. rtgnav never reads them; its deadlines are its own steady_clock checks.
 //
 // libipopt calls both through its procedure linkage table, so these definitions, found
 // first in the process's symbol lookup (this library comes before libipopt, which it
