@@ -8,7 +8,9 @@
 // first in the process's symbol lookup (this library comes before libipopt, which it
 // links), are the ones it runs: the monotonic clock, which the vDSO reads without entering
 // the kernel. Ipopt's "CPU time" (its statistics, max_cpu_time) is then the wall time of a
-// solve, which is what a controller's deadline means anyway; its system time reads 0.
+// solve, which is what a controller's deadline means anyway; its system time reads 0. (A
+// program that names libipopt ahead of rtgnav's libraries at link time keeps Ipopt's own;
+// tests in rtgnav_planner and rtgnav_nmpc count the reads in theirs.)
 #include "rtgnav_planner/ipopt_clock.hpp"
 
 #include <IpUtils.hpp>
