@@ -223,7 +223,9 @@ TEST(NmpcController, ItsIpoptReadsTheUserSpaceClock) {
   const auto out = controller.step(eight.at(0).pose, eight, 0.0, nmpc::angles_on(mapper));
   ASSERT_EQ(int(out.source), int(nmpc::CommandSource::Solved)) << out.warning;
   ASSERT_GT(out.iterations, 0);
-  EXPECT_GT(planner::ipopt_clock_reads() - before, 2L * out.iterations);
+  const long reads = planner::ipopt_clock_reads() - before;
+  std::printf("nmpc: %ld clock reads in %d iterations\n", reads, out.iterations);
+  EXPECT_GT(reads, 2L * out.iterations);
 }
 
 // An infeasible bound (a cap below the base load) injected mid-run: the controller follows
