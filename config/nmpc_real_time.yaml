@@ -3,11 +3,13 @@
 nmpc_tracker:
   ros__parameters:
     # Commands land a tick or two late at times in real time, and a late one on a climb the
-    # rover eases off for loses that tick's deceleration credit (4-12 W): the rows aim 5 W
-    # under the cap, not 1 W. Split launches of mission_saddle, alternated: 8 of 10 within
-    # the cap with 5 W (at most 200.15 W), 4 of 10 with 3 W (at most 204.3 W), 0 of 8 with
-    # 1 W (docs/nmpc_real_time.md).
-    power_margin_w: 5.0
+    # rover eases off for loses that tick's deceleration credit (4-12 W); and a 10 ms sample
+    # can spike where a streamed command steps up (202.3 W in a CI split launch with 5 W, not
+    # explained). The rows aim 8 W under the cap, as the planner's plans (planner_real_time.yaml):
+    # with 5 W, about 2 in 100 launched runs went over (200.8, 202.3 W: 5.8 and 7.3 W over
+    # the rows' aim); with 8 W none of 152 (187.7-199.5 W: docs/nmpc_real_time.md, "8 W for
+    # planner and controller"). Before: 8 of 10 within with 5 W, 4 of 10 with 3 W, 0 of 8 with 1 W.
+    power_margin_w: 8.0
     # And the commands streamed at 100 Hz from each step's plan (command_lead_s in nmpc.yaml),
     # so that a step that comes late leaves the wheels on the plan, not holding the last
     # command's speed without its deceleration's credit. Split launches of mission_saddle,

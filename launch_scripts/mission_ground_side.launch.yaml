@@ -32,6 +32,7 @@ launch:
     respawn_delay: $(var respawn_delay)
     param:
     - {from: $(var config)/planner.yaml}
+    - {from: $(var config)/planner_real_time.yaml}
     - {name: power_config_file, value: $(var scenario)}
     - {name: mode, value: $(var planner)}
     - {name: use_sim_time, value: true}
