@@ -144,7 +144,7 @@ class LaunchedMission {
   }
 
   // Waits for the mission's end and checks it: goal reached, the plans' peak within the cap
-  // and the tracked one within the launched missions' bound (test_mission_launch.cpp).
+  // and the tracked one within 1.05 x cap.
   YAML::Node expect_goal_reached_within_the_cap() {
     const int code = evaluate_.wait_for_exit(240s);
     const std::string result = evaluate_.output();
@@ -158,7 +158,9 @@ class LaunchedMission {
     EXPECT_EQ(count_of(graph, "process has died"), 1u) << "the one killed, no other (a component that cannot start "
                                                          "respawns and dies again)\n" << graph.substr(0, 6000);
     const double cap_w = run["power_limit_w"].as<double>();
-    EXPECT_LE(run["p_pmax_w"].as<double>(), 1.015 * cap_w);
+    EXPECT_LE(run["p_pmax_w"].as<double>(), cap_w);
+    // Against breakage, not the cap: a respawn's transient adds more than a launch does. With
+    // planner and controller 8 W under the cap, 68 runs here 191.6-197.8 W (README, "Faults").
     EXPECT_LE(run["p_tmax_w"].as<double>(), 1.05 * cap_w);
     return run;
   }

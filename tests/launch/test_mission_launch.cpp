@@ -90,36 +90,32 @@ void expect_energy_mission(const YAML::Node& run) {
   ASSERT_TRUE(run.IsMap());
   EXPECT_TRUE(run["reached_goal"].as<bool>());
   const double cap_w = run["power_limit_w"].as<double>();
-  // The energy planner's plans, on the true terrain: they are made on the perceived map,
-  // 1 W under the cap; in real time that map lags the rover more than in a composed
-  // mission: 177.7-201.7 W were seen here on mission_small, 195.1-199.2 W on mission_saddle
-  // (README). Within 1.5 % of the cap, and near it: the cap binds on the climb.
-  EXPECT_LE(run["p_pmax_w"].as<double>(), 1.015 * cap_w);
+  // The energy planner's plans, on the true terrain, and the rover itself: within the cap.
+  // In real time the launch files keep planner and controller 8 W under it
+  // (config/planner_real_time.yaml, config/nmpc_real_time.yaml) for what real time adds:
+  // commands a tick or two late on two shared cores, a 10 ms spike where a streamed command
+  // steps (with 5 W, about 2 in 100 launched runs went over: 200.8 and 202.3 W). With 8 W,
+  // 68 launches here drew 187.7-194.8 W, their plans 185.8-193.3 W (README, "In real time"). Below
+  // 0.85 x cap the cap would not bind on the climb.
+  EXPECT_LE(run["p_pmax_w"].as<double>(), cap_w);
   EXPECT_GE(run["p_pmax_w"].as<double>(), 0.85 * cap_w);
-  // The rover itself: in real time on two cores control steps come late. With the launch
-  // files' NMPC rows 5 W under the cap and the commands streamed from each step's plan,
-  // 194.8-198.5 W in the 32 launch, fault and two-host runs of 2026-12-22 with the resume
-  // at the rover; of some 90 runs without a deadman stop over 2026-12-21/22, one drew
-  // 200.8 W (secured split), none more; without the stream 195.9-202.1 W, and CI runs
-  // before drew 201-232 W at times (docs/nmpc_real_time.md); and a clean CI run of
-  // 2fe1a38, with these tests held at 1.01 x cap, drew 202.3 W split. A bound against
-  // breakage, not the cap: how often real time goes over is measured (README, "In real time").
-  EXPECT_LE(run["p_tmax_w"].as<double>(), 1.05 * cap_w);
+  EXPECT_LE(run["p_tmax_w"].as<double>(), cap_w);
   EXPECT_LT(run["e_y_rms_m"].as<double>(), 0.15);  // 0.001-0.108 m seen in real time
 }
 
-// The same mission either way, within what real time leaves to chance (20-52 s were seen
-// for either on mission_saddle: a detour round the northern hill takes 30 s more).
+// The same mission either way, within what real time leaves to chance (19.7-56.7 s were
+// seen for either on mission_saddle: a detour round the northern hill takes 30-35 s more,
+// in 20 of 143 runs with the 8 W of real time).
 void expect_similar_durations(const YAML::Node& composed, const YAML::Node& split) {
   if (!composed.IsMap() || !split.IsMap()) return;
   const double ratio = split["duration_s"].as<double>() / composed["duration_s"].as<double>();
-  EXPECT_GT(ratio, 1.0 / 3.0);
-  EXPECT_LT(ratio, 3.0);
+  EXPECT_GT(ratio, 1.0 / 4.0);
+  EXPECT_LT(ratio, 4.0);
 }
 
 }  // namespace
 
-TEST(MissionLaunch, ComposedAndSplitBothReachTheGoalWithPlansWithinTheCap) {
+TEST(MissionLaunch, ComposedAndSplitBothReachTheGoalWithinTheCap) {
   rtgnav_test::isolate_dds();
   const YAML::Node composed = run_launched("mission_composed.launch.yaml");
   const YAML::Node split = run_launched("mission_split.launch.yaml");

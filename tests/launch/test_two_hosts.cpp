@@ -145,7 +145,9 @@ TEST(TwoHosts, MissionCrossesTheLinkStopsWhenItIsCutAndResumes) {
   EXPECT_NE(ground.output().find("[planner]: replanning: odometry again after"), std::string::npos)
       << ground.output().substr(0, 3000);
   const double cap_w = metrics["power_limit_w"].as<double>();
-  EXPECT_LE(metrics["p_tmax_w"].as<double>(), 1.05 * cap_w);  // the launched missions' bound (test_mission_launch.cpp)
+  // Against breakage, not the cap: the resume after the cut adds more than a launch does
+  // (with planner and controller 8 W under the cap, 16 runs here 191.8-199.5 W).
+  EXPECT_LE(metrics["p_tmax_w"].as<double>(), 1.05 * cap_w);
   EXPECT_LT(metrics["e_y_rms_m"].as<double>(), 0.15);
   fs::remove_all(dir);
 }
