@@ -103,9 +103,9 @@ void expect_energy_mission(const YAML::Node& run) {
   EXPECT_LT(run["e_y_rms_m"].as<double>(), 0.15);  // 0.001-0.108 m seen in real time
 }
 
-// The same mission either way, within what real time leaves to chance (19.7-56.7 s were
-// seen for either on mission_saddle: a detour round the northern hill takes 30-35 s more,
-// in 20 of 143 runs with the 8 W of real time).
+// The same mission either way, within what real time leaves to chance (19.7-58.7 s were
+// seen in real time on mission_saddle: a detour round the northern hill takes 30-35 s more,
+// in 20 of 143 runs with the 8 W of real time; one pair went 20.2 and 56.1 s).
 void expect_similar_durations(const YAML::Node& composed, const YAML::Node& split) {
   if (!composed.IsMap() || !split.IsMap()) return;
   const double ratio = split["duration_s"].as<double>() / composed["duration_s"].as<double>();
