@@ -160,7 +160,7 @@ class LaunchedMission {
     const double cap_w = run["power_limit_w"].as<double>();
     EXPECT_LE(run["p_pmax_w"].as<double>(), cap_w);
     // Against breakage, not the cap: a respawn's transient adds more than a launch does. With
-    // planner and controller 8 W under the cap, 68 runs here 191.6-197.8 W (README, "Faults").
+    // planner and controller 8 W under the cap, 120 runs here 191.6-197.8 W (README, "Faults").
     EXPECT_LE(run["p_tmax_w"].as<double>(), 1.05 * cap_w);
     return run;
   }

@@ -146,7 +146,7 @@ TEST(TwoHosts, MissionCrossesTheLinkStopsWhenItIsCutAndResumes) {
       << ground.output().substr(0, 3000);
   const double cap_w = metrics["power_limit_w"].as<double>();
   // Against breakage, not the cap: the resume after the cut adds more than a launch does
-  // (with planner and controller 8 W under the cap, 16 runs here 191.8-199.5 W).
+  // (with planner and controller 8 W under the cap, 28 runs here 191.4-201.5 W: one over).
   EXPECT_LE(metrics["p_tmax_w"].as<double>(), 1.05 * cap_w);
   EXPECT_LT(metrics["e_y_rms_m"].as<double>(), 0.15);
   fs::remove_all(dir);
