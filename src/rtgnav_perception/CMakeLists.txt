@@ -18,6 +18,7 @@ find_package(std_msgs REQUIRED)
 add_library(rtgnav_perception SHARED
   src/point_cloud_view.cpp
   src/pose_history.cpp
+  src/scan_voxel_sets.cpp
   src/terrain_perception.cpp
   src/traversability.cpp)
 add_library(rtgnav_perception::rtgnav_perception ALIAS rtgnav_perception)
@@ -48,6 +49,13 @@ if(BUILD_TESTING)
   add_executable(test_terrain_perception test/test_terrain_perception.cpp)
   target_link_libraries(test_terrain_perception PRIVATE rtgnav_perception rtgnav_sim::rtgnav_sim GTest::gtest_main)
   gtest_discover_tests(test_terrain_perception DISCOVERY_MODE PRE_TEST)
+
+  # The private insertion against OctoMap's own: the test includes OctoMap.
+  add_executable(test_scan_voxel_sets test/test_scan_voxel_sets.cpp)
+  target_include_directories(test_scan_voxel_sets PRIVATE src)
+  target_include_directories(test_scan_voxel_sets SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+  target_link_libraries(test_scan_voxel_sets PRIVATE rtgnav_perception ${OCTOMAP_LIBRARIES} GTest::gtest_main)
+  gtest_discover_tests(test_scan_voxel_sets DISCOVERY_MODE PRE_TEST)
 
   find_package(rtgnav_testing REQUIRED)
   add_executable(test_terrain_perception_component test/test_terrain_perception_component.cpp)

@@ -1,5 +1,7 @@
 #include "rtgnav_perception/terrain_perception.hpp"
 
+#include "scan_voxel_sets.hpp"
+
 #include <octomap/OcTree.h>
 #include <pcl/filters/crop_box.h>
 #include <pcl/filters/filter.h>
@@ -53,6 +55,7 @@ void to_pcl(const PointCloudView& view, const XyzLayout& layout, Cloud& cloud) {
 struct TerrainPerception::Octree {
   explicit Octree(double resolution) : tree(resolution) {}
   octomap::OcTree tree;
+  ScanVoxelSets insertion;  // OcTree::insertPointCloud's work, without its hash sets
 };
 
 TerrainPerception::TerrainPerception(const PerceptionConfig& config) : config_(config) {
@@ -158,8 +161,8 @@ ScanResult TerrainPerception::add_scan(const PointCloudView& view, const Eigen::
     inserted_z_max_m_ = std::max(inserted_z_max_m_, w.z());
   }
   result.points_inserted = world.size();
-  octree_->tree.insertPointCloud(world, octomap::point3d(float(origin.x()), float(origin.y()), float(origin.z())),
-                                 config_.max_insert_range_m, /*lazy_eval=*/true, /*discretize=*/true);
+  octree_->insertion.insert(octree_->tree, world, octomap::point3d(float(origin.x()), float(origin.y()), float(origin.z())),
+                            config_.max_insert_range_m, /*lazy_eval=*/true);
   // The inner nodes' occupancy is left as the lazy insertion leaves it: nothing here reads
   // it (the columns iterate leaves, the .bt file records the structure and the leaves), and
   // updateInnerOccupancy() would walk the whole tree after every scan.

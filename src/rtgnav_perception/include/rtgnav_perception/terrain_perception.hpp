@@ -2,7 +2,8 @@
 // OctoMap updated, the elevation and traversability layers out.
 //   view -> PCL cloud (one bulk copy when the layout is PointXYZ's) -> NaN removal ->
 //   crop (range, height band, rover body) -> voxel grid -> [statistical outlier removal]
-//   -> world frame -> OcTree::insertPointCloud (ray-cast free space, lazy inner nodes)
+//   -> world frame -> the OcTree updated as insertPointCloud(discretize) would (ray-cast
+//   free space, lazy inner nodes; ScanVoxelSets, its voxel sets on bit grids)
 //   -> column tops in the touched area (the top occupied voxel, refined to the highest
 //   return inside it) -> traversability there.
 // PCL and OctoMap stay behind this interface (pimpl): users include neither.
