@@ -14,12 +14,12 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # Debian coinor-libipop
 
 add_library(rtgnav_planner SHARED src/path_search.cpp src/quintic_spline.cpp src/trajectory_evaluation.cpp
   src/trajectory_optimizer.cpp src/planner.cpp src/distance_field.cpp src/energy_budget.cpp
-  src/ipopt_minimizer.cpp src/ipopt_clock.cpp src/corridor_check.cpp)
+  src/ipopt_minimizer.cpp src/ipopt_clock.cpp src/mumps_memory_save.cpp src/corridor_check.cpp)
 add_library(rtgnav_planner::rtgnav_planner ALIAS rtgnav_planner)
 target_include_directories(rtgnav_planner PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_link_libraries(rtgnav_planner PUBLIC Eigen3::Eigen rtgnav_terrain::rtgnav_terrain rtgnav_power::rtgnav_power
-  PRIVATE lbfgs PkgConfig::IPOPT OpenMP::OpenMP_CXX)  # Debian liblbfgs-dev, coinor-libipopt-dev
+  PRIVATE lbfgs PkgConfig::IPOPT OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})  # Debian liblbfgs-dev, coinor-libipopt-dev
 
 find_package(rtgnav_core REQUIRED)
 find_package(rtgnav_msgs REQUIRED)

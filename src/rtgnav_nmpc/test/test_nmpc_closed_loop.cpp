@@ -7,6 +7,7 @@
 
 #include "rtgnav_nmpc/nmpc_controller.hpp"
 #include "rtgnav_planner/ipopt_clock.hpp"
+#include "rtgnav_planner/mumps_memory_save.hpp"
 #include "rtgnav_planner/planner.hpp"
 #include "rtgnav_power/motion_power.hpp"
 #include "rtgnav_sim/rover_kinematics.hpp"
@@ -226,6 +227,44 @@ TEST(NmpcController, ItsIpoptReadsTheUserSpaceClock) {
   const long reads = planner::ipopt_clock_reads() - before;
   std::printf("nmpc: %ld clock reads in %d iterations\n", reads, out.iterations);
   EXPECT_GT(reads, 2L * out.iterations);
+}
+
+// MUMPS's save-size bookkeeping is rtgnav_planner's mumps_memory_save.cpp (no walk of its
+// structure), and the solves come out the same to the bit as with MUMPS's own: 60 steps of
+// the figure-eight, the second time with MUMPS's own computation switched back on.
+TEST(NmpcController, MumpsSkipsItsSaveSizesAndSolvesTheSame) {
+  const terrain::TerrainGrid map = ground(0.0);
+  const terrain::SurfaceMapper mapper(map);
+  const FigureEight eight(3.0, 40.0, 8.0);
+  auto drive = [&](std::vector<nmpc::ControlOutput>* outputs) {
+    nmpc::NmpcController controller(generous_deadline());
+    Eigen::Vector3d pose = eight.at(0).pose;
+    for (int i = 0; i < 60; ++i) {
+      outputs->push_back(controller.step(pose, eight, 0.05 * i, nmpc::angles_on(mapper)));
+      // The rover does what it is told (an Euler step), so a difference in one command
+      // shows in every later step.
+      const nmpc::ControlOutput& out = outputs->back();
+      pose += 0.05 * Eigen::Vector3d(out.v_m_s * std::cos(pose.z()), out.v_m_s * std::sin(pose.z()), out.omega_rad_s);
+    }
+  };
+  std::vector<nmpc::ControlOutput> skipped, computed;
+  const long before = planner::mumps_memory_save_calls();
+  drive(&skipped);
+  const long calls = planner::mumps_memory_save_calls() - before;
+  ASSERT_TRUE(planner::set_mumps_memory_save_computed(true)) << "MUMPS's own DMUMPS_COMPUTE_MEMORY_SAVE not found";
+  drive(&computed);
+  planner::set_mumps_memory_save_computed(false);
+  int iterations = 0;
+  for (size_t i = 0; i < skipped.size(); ++i) {
+    ASSERT_EQ(int(skipped[i].source), int(nmpc::CommandSource::Solved)) << "step " << i << ": " << skipped[i].warning;
+    EXPECT_EQ(skipped[i].iterations, computed[i].iterations) << "step " << i;
+    EXPECT_EQ(skipped[i].v_m_s, computed[i].v_m_s) << "step " << i;
+    EXPECT_EQ(skipped[i].omega_rad_s, computed[i].omega_rad_s) << "step " << i;
+    iterations += skipped[i].iterations;
+  }
+  std::printf("nmpc: %ld save-size calls in %d iterations\n", calls, iterations);
+  // Each iteration factorises at least once and solves at least once, each call asking.
+  EXPECT_GE(calls, 2L * iterations);
 }
 
 // An infeasible bound (a cap below the base load) injected mid-run: the controller follows
