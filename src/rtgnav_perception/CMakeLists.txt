@@ -26,8 +26,9 @@ target_include_directories(rtgnav_perception PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
 target_include_directories(rtgnav_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(rtgnav_perception PRIVATE ${PCL_DEFINITIONS})
+find_package(OpenMP REQUIRED)  # gcc's libgomp: the traversability cells on all cores
 target_link_libraries(rtgnav_perception PUBLIC rtgnav_terrain::rtgnav_terrain
-  PRIVATE ${PCL_LIBRARIES} ${OCTOMAP_LIBRARIES})
+  PRIVATE ${PCL_LIBRARIES} ${OCTOMAP_LIBRARIES} OpenMP::OpenMP_CXX)
 
 add_library(rtgnav_perception_components SHARED src/terrain_perception_component.cpp)
 target_link_libraries(rtgnav_perception_components PUBLIC rtgnav_perception rtgnav_core::rtgnav_core

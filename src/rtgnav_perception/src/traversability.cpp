@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace rtgnav::perception {
 
@@ -125,13 +126,18 @@ void update_traversability_around(terrain::TerrainGrid& grid, const Traversabili
   // Each cell once, however many changed cells its window holds.
   Eigen::Matrix<uint8_t, Eigen::Dynamic, Eigen::Dynamic> pending =
       Eigen::Matrix<uint8_t, Eigen::Dynamic, Eigen::Dynamic>::Zero(Eigen::Index(grid.rows()), Eigen::Index(grid.cols()));
+  std::vector<Eigen::Vector2i> cells;
   for (const Eigen::Vector2i& cell : changed) {
     for_cells(grid, cell - Eigen::Vector2i::Constant(reach), cell + Eigen::Vector2i::Constant(reach), [&](int row, int col) {
       if (pending(row, col)) return;
       pending(row, col) = 1;
-      evaluate_cell(grid, layers, config, row, col);
+      cells.emplace_back(col, row);
     });
   }
+  // A cell's evaluation reads the elevation and writes that cell only: on all cores, the
+  // same numbers in any order.
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < cells.size(); ++i) evaluate_cell(grid, layers, config, cells[i].y(), cells[i].x());
 }
 
 }  // namespace rtgnav::perception
