@@ -44,8 +44,9 @@ NmpcController::NmpcController(const ControllerConfig& config, const power::Powe
   options->SetIntegerValue("mumps_scaling", 0);
   options->SetIntegerValue("mumps_pivot_order", 0);
   options->SetIntegerValue("mumps_permuting_scaling", 0);
-  // Each MUMPS call carries a fixed cost (its memory bookkeeping) that dwarfs the numbers of
-  // a ~180-row system: no iterative refinement unless a solve's residual asks for it (Ipopt
+  // Each MUMPS call carries a fixed cost (its memory bookkeeping, the save sizes since
+  // skipped by rtgnav_planner's mumps_memory_save.cpp) that dwarfs the numbers of a ~180-row
+  // system: no iterative refinement unless a solve's residual asks for it (Ipopt
   // still checks every one against residual_ratio_max). Solves 2.34 -> 2.16 ms on the
   // lunar_paper energy mission, 6.4 -> 5.1 ms on its baseline, where the cap binds hardest.
   options->SetIntegerValue("min_refinement_steps", 0);
