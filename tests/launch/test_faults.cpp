@@ -72,7 +72,7 @@ class LaunchedMission {
  public:
   explicit LaunchedMission(const std::vector<std::string>& launch_args)
       : launch_(RTGNAV_EXE, arguments(launch_args)),
-        evaluate_(RTGNAV_EXE, {"evaluate", kScenario, "--json", "--graph-wait", "60"}) {
+        evaluate_(RTGNAV_EXE, evaluate_arguments()) {
     auto context = rtgnav::Context::make();
     node_ = std::make_shared<rtgnav::Node>("fault_probe", rtgnav::NodeOptions().with_context(context));
     odometry_ = node_->create_subscription<nav_msgs::msg::Odometry>(
@@ -143,8 +143,8 @@ class LaunchedMission {
     return executor_.spin_until(condition, timeout);
   }
 
-  // Waits for the mission's end and checks it: goal reached, the plans' peak within the cap
-  // and the tracked one within 1.05 x cap.
+  // Waits for the mission's end and checks it: goal reached, the plans' peak and the rover's
+  // within the cap.
   YAML::Node expect_goal_reached_within_the_cap() {
     const int code = evaluate_.wait_for_exit(240s);
     const std::string result = evaluate_.output();
@@ -159,13 +159,22 @@ class LaunchedMission {
                                                          "respawns and dies again)\n" << graph.substr(0, 6000);
     const double cap_w = run["power_limit_w"].as<double>();
     EXPECT_LE(run["p_pmax_w"].as<double>(), cap_w);
-    // Against breakage, not the cap: a respawn's transient adds more than a launch does. With
-    // planner and controller 8 W under the cap, 120 runs here 191.6-197.8 W (README, "Faults").
-    EXPECT_LE(run["p_tmax_w"].as<double>(), 1.05 * cap_w);
+    // With planner and controller 8 W under the cap, 164 runs here drew 191.6-197.8 W, their
+    // peaks mostly away from the kill and the respawn (README, "Faults").
+    EXPECT_LE(run["p_tmax_w"].as<double>(), cap_w);
     return run;
   }
 
  private:
+  // RTGNAV_FAULTS_OUT=DIR keeps each run's series and plots (`rtgnav evaluate --out`) in
+  // DIR/<test name>, to look at a respawn's power transient.
+  static std::vector<std::string> evaluate_arguments() {
+    std::vector<std::string> args = {"evaluate", kScenario, "--json", "--graph-wait", "60"};
+    if (const char* out = std::getenv("RTGNAV_FAULTS_OUT")) {
+      args.insert(args.end(), {"--out", std::string(out) + "/" + ::testing::UnitTest::GetInstance()->current_test_info()->name()});
+    }
+    return args;
+  }
   static std::vector<std::string> arguments(const std::vector<std::string>& launch_args) {
     rtgnav_test::isolate_dds();  // before the first child starts
     std::vector<std::string> args = {"launch", RTGNAV_LAUNCH_DIR "/mission_split.launch.yaml", "scenario:=" + kScenario};
