@@ -99,7 +99,8 @@ gtest_discover_tests(test_mission_launch DISCOVERY_MODE PRE_TEST PROPERTIES ENVI
 
 # Component faults in a launched split mission: a process killed, respawned.
 add_executable(test_faults launch/test_faults.cpp)
-target_link_libraries(test_faults PRIVATE rtgnav_testing::rtgnav_testing rtgnav_core::rtgnav_core nav_msgs::nav_msgs rtgnav_msgs::rtgnav_msgs
+target_link_libraries(test_faults PRIVATE rtgnav_testing::rtgnav_testing rtgnav_core::rtgnav_core nav_msgs::nav_msgs
+  geometry_msgs::geometry_msgs rtgnav_msgs::rtgnav_msgs
   GTest::gtest_main)
 target_compile_definitions(test_faults PRIVATE RTGNAV_EXE="${RTGNAV_EXE}"
   RTGNAV_LAUNCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../launch_scripts"

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry_msgs/msg/twist.hpp"
 #include "nav_msgs/msg/odometry.hpp"
 #include "rtgnav_core/executor.hpp"
 #include "rtgnav_core/node.hpp"
@@ -66,8 +67,14 @@ std::string diagnosis_of(pid_t pid) {
          "\nUDP sockets:\n" + rtgnav_test::output_of("ss -uapn 2>&1") + "\n/dev/shm:\n" + rtgnav_test::output_of("ls -la /dev/shm 2>&1");
 }
 
+// Each thread's kernel wait of a process, read from /proc without stopping it.
+std::string waits_of(pid_t pid) {
+  return rtgnav_test::output_of("for t in /proc/" + std::to_string(pid) +
+                                "/task/*; do echo \"$(basename $t) $(cat $t/comm) $(cat $t/wchan) syscall $(cat $t/syscall)\"; done 2>&1");
+}
+
 // A split mission on mission_saddle.yaml launched with `launch_args`, the goal sent by
-// `rtgnav evaluate`, and a probe node on /odom and /power/status.
+// `rtgnav evaluate`, and a probe node on /odom, /cmd_vel and /power/status.
 class LaunchedMission {
  public:
   explicit LaunchedMission(const std::vector<std::string>& launch_args)
@@ -76,7 +83,13 @@ class LaunchedMission {
     auto context = rtgnav::Context::make();
     node_ = std::make_shared<rtgnav::Node>("fault_probe", rtgnav::NodeOptions().with_context(context));
     odometry_ = node_->create_subscription<nav_msgs::msg::Odometry>(
-        "/odom", rtgnav::SensorDataQoS(), [this](const nav_msgs::msg::Odometry& odom) { speed_m_s_ = odom.twist().twist().linear().x(); });
+        "/odom", rtgnav::SensorDataQoS(), [this](const nav_msgs::msg::Odometry& odom) {
+          speed_m_s_ = odom.twist().twist().linear().x();
+          last_odometry_ = std::chrono::steady_clock::now();
+        });
+    command_ = node_->create_subscription<geometry_msgs::msg::Twist>(
+        "/cmd_vel", rtgnav::QoS(10), [this](const geometry_msgs::msg::Twist&) { last_command_ = std::chrono::steady_clock::now(); });
+    stall_watch_ = node_->create_wall_timer(rtgnav::Duration::from_seconds(0.05), [this] { watch_for_a_stall(); });
     power_ = node_->create_subscription<rtgnav_msgs::msg::PowerStatus>(
         "/power/status", rtgnav::QoS(10), [this](const rtgnav_msgs::msg::PowerStatus& status) {
           if (status.battery_capacity_wh() > 0) battery_soc_ = status.battery_soc();
@@ -109,6 +122,12 @@ class LaunchedMission {
     if (pid > 0 && ::kill(pid, SIGKILL) != 0) return 0;
     return pid;
   }
+
+  // After a kill of anything but the controller: a second without /cmd_vel (20 Hz) or /odom
+  // (50 Hz) here is a stall (the simulator's deadman has braked by then). Once per run,
+  // while it lasts, this prints where the simulator's and the controller's threads wait:
+  // the perception-kill stall of README "Faults", whose cause is not known.
+  void watch_for_stalls() { watching_for_stalls_ = true; }
 
   void spin_for(std::chrono::milliseconds duration) {
     executor_.spin_until([] { return false; }, duration);
@@ -182,9 +201,30 @@ class LaunchedMission {
     return args;
   }
 
+  void watch_for_a_stall() {
+    if (!watching_for_stalls_ || killed_at_ == 0 || stall_reported_) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double command_gap_s = std::chrono::duration<double>(now - last_command_).count();
+    const double odometry_gap_s = std::chrono::duration<double>(now - last_odometry_).count();
+    if (command_gap_s < 1.0 && odometry_gap_s < 1.0) return;
+    stall_reported_ = true;
+    const std::string out = launch_.output();
+    const pid_t simulator = last_pid_of(out, "terrain_sim"), controller = last_pid_of(out, "nmpc_tracker");
+    std::printf("STALL after the kill: no /cmd_vel for %.2f s, no /odom for %.2f s\nterrain_sim's waits:\n%s\n"
+                "nmpc_tracker's waits:\n%s\nterrain_sim:%s\nnmpc_tracker:%s\n",
+                command_gap_s, odometry_gap_s, waits_of(simulator).c_str(), waits_of(controller).c_str(),
+                diagnosis_of(simulator).c_str(), diagnosis_of(controller).c_str());
+    std::fflush(stdout);
+  }
+
   ChildProcess launch_, evaluate_;
   std::shared_ptr<rtgnav::Node> node_;
   std::shared_ptr<rtgnav::Subscription<nav_msgs::msg::Odometry>> odometry_;
+  std::shared_ptr<rtgnav::Subscription<geometry_msgs::msg::Twist>> command_;
+  std::shared_ptr<rtgnav::Timer> stall_watch_;
+  std::chrono::steady_clock::time_point last_odometry_ = std::chrono::steady_clock::now(),
+                                        last_command_ = std::chrono::steady_clock::now();
+  bool watching_for_stalls_ = false, stall_reported_ = false;
   std::shared_ptr<rtgnav::Subscription<rtgnav_msgs::msg::PowerStatus>> power_;
   rtgnav::SingleThreadedExecutor executor_;
   double speed_m_s_ = 0, battery_soc_ = -1, energy_consumed_wh_ = 0;
@@ -228,6 +268,7 @@ TEST(Faults, AKilledControllerIsStoppedByTheDeadmanAndItsRespawnReachesTheGoal) 
 TEST(Faults, AKilledPerceptionLeavesThePlannerOnTheLastMapUntilItsRespawnMapsAgain) {
   LaunchedMission mission({"respawn_delay:=6.0"});
   ASSERT_TRUE(mission.wait_under_way()) << mission.head();
+  mission.watch_for_stalls();
   const pid_t perception = mission.kill_component("terrain_perception");
   ASSERT_GT(perception, 0) << mission.head();
 
@@ -247,6 +288,7 @@ TEST(Faults, AKilledPerceptionLeavesThePlannerOnTheLastMapUntilItsRespawnMapsAga
 TEST(Faults, AKilledPlannerLeavesTheControllerOnItsTrajectoryAndItsRespawnTakesTheGoalAgain) {
   LaunchedMission mission({"respawn_delay:=1.0"});
   ASSERT_TRUE(mission.wait_under_way()) << mission.head();
+  mission.watch_for_stalls();
   const pid_t planner = mission.kill_component("planner");
   ASSERT_GT(planner, 0) << mission.head();
 
@@ -268,6 +310,7 @@ TEST(Faults, AKilledPowerBudgetLeavesTheNominalCapAndItsRespawnResumesTheBooks) 
   std::remove(books.c_str());
   LaunchedMission mission({"respawn_delay:=3.0", "power_books:=" + books});
   ASSERT_TRUE(mission.wait_under_way()) << mission.head();
+  mission.watch_for_stalls();
   mission.spin_for(1500ms);  // the books saved at least once (books_save_period_s = 1 s)
   const double soc_before = mission.battery_soc(), consumed_before_wh = mission.energy_consumed_wh();
   ASSERT_GT(soc_before, 0) << "a /power/status with the battery came";
