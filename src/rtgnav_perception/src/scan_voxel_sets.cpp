@@ -50,6 +50,33 @@ void KeyBitGrid::clear(const std::vector<octomap::OcTreeKey>& keys) {
   outside_.clear();
 }
 
+namespace {
+
+// updateNode(key, log_odds_update, /*lazy_eval=*/true) in one walk down the tree where the
+// voxel's leaf is there already: updateNode walks twice, first searching for a leaf at its
+// clamping threshold (to return early), then down to the same leaf to update it; with the
+// leaf found, the first walk's test and updateNodeLogOdds here do what the two would. A
+// voxel not in the tree yet (or under a pruned leaf), and a tree that tracks its changes,
+// take updateNode itself.
+void update_lazily(octomap::OcTree& tree, const octomap::OcTreeKey& key, float log_odds_update) {
+  octomap::OcTreeNode* node = tree.getRoot();
+  if (node != nullptr && !tree.isChangeDetectionEnabled()) {
+    for (int level = int(tree.getTreeDepth()) - 1; level >= 0 && node != nullptr; --level) {
+      const unsigned child = octomap::computeChildIdx(key, level);
+      node = tree.nodeChildExists(node, child) ? tree.getNodeChild(node, child) : nullptr;
+    }
+    if (node != nullptr) {
+      const bool at_threshold = (log_odds_update >= 0 && node->getLogOdds() >= tree.getClampingThresMaxLog()) ||
+                                (log_odds_update <= 0 && node->getLogOdds() <= tree.getClampingThresMinLog());
+      if (!at_threshold) tree.updateNodeLogOdds(node, log_odds_update);
+      return;
+    }
+  }
+  tree.updateNode(key, log_odds_update, /*lazy_eval=*/true);
+}
+
+}  // namespace
+
 void ScanVoxelSets::insert(octomap::OcTree& tree, const octomap::Pointcloud& scan, const octomap::point3d& origin,
                            double max_range_m, bool lazy_eval) {
   free_.clear();
@@ -121,8 +148,13 @@ void ScanVoxelSets::insert(octomap::OcTree& tree, const octomap::Pointcloud& sca
   occupied_seen_.clear(occupied_);
 
   // Each voxel once: the order of the updates does not change the tree.
-  for (const auto& key : free_) tree.updateNode(key, false, lazy_eval);
-  for (const auto& key : occupied_) tree.updateNode(key, true, lazy_eval);
+  if (lazy_eval) {
+    for (const auto& key : free_) update_lazily(tree, key, tree.getProbMissLog());
+    for (const auto& key : occupied_) update_lazily(tree, key, tree.getProbHitLog());
+  } else {
+    for (const auto& key : free_) tree.updateNode(key, false, false);
+    for (const auto& key : occupied_) tree.updateNode(key, true, false);
+  }
 }
 
 }  // namespace rtgnav::perception

@@ -4,7 +4,8 @@
 //
 // Why: a 32 x 512 scan at 0.1 m casts rays over some 10^5 voxels, each ray inserted voxel by
 // voxel into a KeySet that keeps few of them; the hashing was 60 % of the insertion's time
-// and 6 % of the whole lunar_paper mission's main thread (docs/mission_speed.md).
+// and 6 % of the whole lunar_paper mission's main thread (docs/mission_speed.md). And a lazy
+// update of a voxel already in the tree walks down to it once, not twice as updateNode.
 // Private to the perception library: it includes OctoMap.
 #pragma once
 
@@ -47,7 +48,7 @@ class ScanVoxelSets {
   // moved to its centre, each ray's voxels before the endpoint free, endpoints within
   // max_range_m (< 0: any) occupied, rays beyond it cut at max_range_m and free only,
   // occupied winning over free; then every free voxel updated as a miss, every occupied one
-  // as a hit.
+  // as a hit (lazy_eval: in one walk where the voxel is in the tree already).
   void insert(octomap::OcTree& tree, const octomap::Pointcloud& scan, const octomap::point3d& origin,
               double max_range_m, bool lazy_eval);
 

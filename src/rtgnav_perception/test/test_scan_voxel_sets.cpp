@@ -1,5 +1,6 @@
 // ScanVoxelSets against OctoMap itself: the same voxel sets as computeDiscreteUpdate(), and
-// the same tree, node by node, as insertPointCloud(..., discretize=true).
+// the same tree, node by node, as insertPointCloud(..., discretize=true), its one-walk
+// updates of voxels already in the tree included.
 #include "scan_voxel_sets.hpp"
 
 #include <gtest/gtest.h>
@@ -69,9 +70,18 @@ TEST_P(ScanVoxelSetsTest, SameVoxelsAndSameTreeAsOctoMap) {
   const double max_range_m = 20.0;
   octomap::OcTree reference(0.1), tree(0.1);
   ScanVoxelSets insertion;
-  const octomap::point3d origins[] = {{0.05f, 0.0f, 1.2f}, {3.3f, -1.7f, 1.25f}, {6.0f, 2.0f, 1.1f}, {3.3f, -1.7f, 1.25f}};
+  // Seven scans from two places: voxels seen again reach their clamping thresholds (a leaf
+  // at one is left as it is), and after the fifth both trees are pruned, so that later
+  // updates meet coarse leaves.
+  const octomap::point3d origins[] = {{0.05f, 0.0f, 1.2f}, {3.3f, -1.7f, 1.25f}, {0.05f, 0.0f, 1.2f}, {3.3f, -1.7f, 1.25f},
+                                      {0.05f, 0.0f, 1.2f}, {6.0f, 2.0f, 1.1f},     {0.05f, 0.0f, 1.2f}};
   unsigned seed = 1;
+  size_t at_threshold = 0;
   for (const auto& origin : origins) {
+    if (seed == 6) {
+      reference.prune();
+      tree.prune();
+    }
     const auto scan = wavy_ground_scan(origin, seed++);
     octomap::KeySet free_cells, occupied_cells;
     reference.computeDiscreteUpdate(scan, origin, free_cells, occupied_cells, max_range_m);
@@ -83,6 +93,10 @@ TEST_P(ScanVoxelSetsTest, SameVoxelsAndSameTreeAsOctoMap) {
     EXPECT_EQ(as_set(occupied_cells), as_set(insertion.occupied_keys()));
     expect_same_tree(reference, tree);
   }
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    at_threshold += it->getLogOdds() <= tree.getClampingThresMinLog() || it->getLogOdds() >= tree.getClampingThresMaxLog();
+  }
+  EXPECT_GT(at_threshold, 1000u);
 }
 
 TEST_P(ScanVoxelSetsTest, NoRangeLimitAndAFarScanFallBackToOctoMapWithTheSameTree) {
