@@ -201,8 +201,9 @@ std::shared_ptr<rtgnav::SubscriptionBase> subscription_to(rtgnav::Node& node, co
 }  // namespace
 
 // Load (issue 12): 32 x 1024 clouds at 50 Hz for 10 s over DDS from another participant,
-// into perception running in real time with a 0.1 m octree, which inserts one in well over
-// 20 ms (at 0.2 m it kept up with this scan: 500 of 500 taken). Its queue keeps the newest 5
+// into perception running in real time with a 0.05 m octree, which inserts one in well over
+// 20 ms (about 85 ms here; at 0.1 m it kept up with this scan once the insertion went on bit
+// grids, 500 of 500 taken, as at 0.2 m before). Its queue keeps the newest 5
 // (points_queue_depth): memory stays flat, every cloud is either taken or counted as
 // dropped, and the map still grows and is published meanwhile.
 TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCountsWhatItDrops) {
@@ -212,8 +213,8 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
   auto perception = rtgnav::load_component(
       kComponent, rtgnav::NodeOptions().with_context(perception_context)
                       .append_parameter_override("map.size_m", std::vector<double>{30.0, 30.0})
-                      .append_parameter_override("octree_resolution_m", 0.1)
-                      .append_parameter_override("filter.voxel_leaf_m", 0.1));
+                      .append_parameter_override("octree_resolution_m", 0.05)
+                      .append_parameter_override("filter.voxel_leaf_m", 0.05));
   auto sensor = std::make_shared<rtgnav::Node>("flood_sensor", rtgnav::NodeOptions().with_context(sensor_context));
   auto points = sensor->create_publisher<sensor_msgs::msg::PointCloud2>("/points", rtgnav::SensorDataQoS());
   auto odom = sensor->create_publisher<nav_msgs::msg::Odometry>("/odom", rtgnav::SensorDataQoS());
@@ -251,13 +252,13 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
     tick += 20ms;
     std::this_thread::sleep_until(tick);
   }
-  // The last queued clouds are taken (0.5 s each under AddressSanitizer: 1 s left 9 in the
-  // reader there, neither taken nor yet counted as dropped).
+  // The last queued clouds are taken (0.5 s each under AddressSanitizer at 0.1 m: 1 s left 9
+  // in the reader there, neither taken nor yet counted as dropped; 0.05 m takes longer).
   const auto cloud_subscription = subscription_to(*perception, "/points");
   ASSERT_NE(cloud_subscription, nullptr);
   rtgnav_test::wait_until([&] {
     return cloud_subscription->dds_message_count() + cloud_subscription->dropped_message_count() >= uint64_t(kClouds - 5);
-  });
+  }, std::chrono::seconds(30));
   const double rss_end = resident_mib();
   perception_executor.cancel();
   sensor_executor.cancel();
@@ -282,7 +283,7 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
   ASSERT_FALSE(maps.empty());
   std::printf("map version %u halfway, %u at the end\n", unsigned(version_at_half), unsigned(maps.back()));
   // Growth, not a speed: each inserted cloud is one map version, and under AddressSanitizer
-  // an insertion is several times slower (32 in the 10 s there, 126-130 without it).
+  // an insertion is several times slower (118 in the 10 s here without it).
   EXPECT_GT(version_at_half, 0u) << "maps published while the flood keeps perception busy";
   EXPECT_GT(maps.back(), version_at_half) << "the map still grows from the clouds it takes in the flood's second half";
 }
