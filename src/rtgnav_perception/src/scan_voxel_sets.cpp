@@ -79,10 +79,8 @@ void update_lazily(octomap::OcTree& tree, const octomap::OcTreeKey& key, float l
 
 void ScanVoxelSets::insert(octomap::OcTree& tree, const octomap::Pointcloud& scan, const octomap::point3d& origin,
                            double max_range_m, bool lazy_eval) {
-  free_.clear();
-  free_all_.clear();
+  ray_keys_.clear();
   occupied_.clear();
-  unique_endpoints_.clear();
   endpoint_keys_.clear();
   fell_back_ = false;
 
@@ -115,20 +113,19 @@ void ScanVoxelSets::insert(octomap::OcTree& tree, const octomap::Pointcloud& sca
     return;
   }
   endpoints_seen_.reshape(lo, hi);
-  free_seen_.reshape(lo, hi);
+  ray_seen_.reshape(lo, hi);
   occupied_seen_.reshape(lo, hi);
 
   auto add_ray = [&](const octomap::point3d& end) {
     if (!tree.computeRayKeys(origin, end, ray_)) return;
     for (const auto& key : ray_) {
-      if (free_seen_.insert(key)) free_all_.push_back(key);
+      if (ray_seen_.insert(key)) ray_keys_.push_back(key);
     }
   };
   // computeDiscreteUpdate() then computeUpdate(), their expressions and types kept so that
   // every comparison comes out as theirs.
   for (const auto& endpoint : endpoint_keys_) {
     if (!endpoints_seen_.insert(endpoint)) continue;
-    unique_endpoints_.push_back(endpoint);
     const octomap::point3d p = tree.keyToCoord(endpoint);
     if ((max_range_m < 0.0) || ((p - origin).norm() <= max_range_m)) {
       add_ray(p);
@@ -139,22 +136,27 @@ void ScanVoxelSets::insert(octomap::OcTree& tree, const octomap::Pointcloud& sca
       add_ray(origin + direction * float(max_range_m));
     }
   }
-  free_.reserve(free_all_.size());
-  for (const auto& key : free_all_) {
-    if (!occupied_seen_.contains(key)) free_.push_back(key);
-  }
-  endpoints_seen_.clear(unique_endpoints_);
-  free_seen_.clear(free_all_);
-  occupied_seen_.clear(occupied_);
 
-  // Each voxel once: the order of the updates does not change the tree.
-  if (lazy_eval) {
-    for (const auto& key : free_) update_lazily(tree, key, tree.getProbMissLog());
-    for (const auto& key : occupied_) update_lazily(tree, key, tree.getProbHitLog());
-  } else {
-    for (const auto& key : free_) tree.updateNode(key, false, false);
-    for (const auto& key : occupied_) tree.updateNode(key, true, false);
+  // Each voxel once, a ray's voxel free unless an endpoint is in it: the order of the
+  // updates does not change the tree.
+  for (const auto& key : ray_keys_) {
+    if (occupied_seen_.contains(key)) continue;
+    if (lazy_eval) {
+      update_lazily(tree, key, tree.getProbMissLog());
+    } else {
+      tree.updateNode(key, false, false);
+    }
   }
+  for (const auto& key : occupied_) {
+    if (lazy_eval) {
+      update_lazily(tree, key, tree.getProbHitLog());
+    } else {
+      tree.updateNode(key, true, false);
+    }
+  }
+  endpoints_seen_.clear(endpoint_keys_);  // duplicates clear the same word again
+  ray_seen_.clear(ray_keys_);
+  occupied_seen_.clear(occupied_);
 }
 
 }  // namespace rtgnav::perception

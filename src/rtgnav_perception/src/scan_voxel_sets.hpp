@@ -2,10 +2,11 @@
 // OcTree::insertPointCloud(scan, origin, max_range, lazy_eval, /*discretize=*/true), with the
 // voxels it touches deduplicated on bit grids instead of OctoMap's hash sets.
 //
-// Why: a 32 x 512 scan at 0.1 m casts rays over some 10^5 voxels, each ray inserted voxel by
-// voxel into a KeySet that keeps few of them; the hashing was 60 % of the insertion's time
-// and 6 % of the whole lunar_paper mission's main thread (docs/mission_speed.md). And a lazy
-// update of a voxel already in the tree walks down to it once, not twice as updateNode.
+// Why: OctoMap inserts each ray voxel by voxel into a KeySet, most of them in it already
+// (a scan's rays cross the same voxels near the sensor); the hashing was 60 % of the
+// insertion's time and 5.5 % of the whole lunar_paper mission's main thread
+// (docs/mission_speed.md). And a lazy update of a voxel already in the tree walks down to
+// it once, not twice as updateNode.
 // Private to the perception library: it includes OctoMap.
 #pragma once
 
@@ -52,15 +53,17 @@ class ScanVoxelSets {
   void insert(octomap::OcTree& tree, const octomap::Pointcloud& scan, const octomap::point3d& origin,
               double max_range_m, bool lazy_eval);
 
-  // What the last insert() updated, in the order it updated them (empty after a fallback).
-  const std::vector<octomap::OcTreeKey>& free_keys() const { return free_; }
+  // What the last insert() found (empty after a fallback): every voxel a ray crossed, each
+  // once (those also in occupied_keys() were updated as hits, the others as misses), and the
+  // occupied voxels, in the order they were updated.
+  const std::vector<octomap::OcTreeKey>& ray_keys() const { return ray_keys_; }
   const std::vector<octomap::OcTreeKey>& occupied_keys() const { return occupied_; }
   // Whether the last insert() fell back to OctoMap's own (a key box over kMaxBoxVoxels).
   bool fell_back() const { return fell_back_; }
 
  private:
-  KeyBitGrid endpoints_seen_, free_seen_, occupied_seen_;
-  std::vector<octomap::OcTreeKey> endpoint_keys_, unique_endpoints_, free_, free_all_, occupied_;
+  KeyBitGrid endpoints_seen_, ray_seen_, occupied_seen_;
+  std::vector<octomap::OcTreeKey> endpoint_keys_, ray_keys_, occupied_;
   octomap::KeyRay ray_;
   bool fell_back_ = false;
 };

@@ -89,8 +89,13 @@ TEST_P(ScanVoxelSetsTest, SameVoxelsAndSameTreeAsOctoMap) {
     insertion.insert(tree, scan, origin, max_range_m, lazy_eval);
     ASSERT_FALSE(insertion.fell_back());
     EXPECT_GT(free_cells.size(), 10000u);  // the scan is not trivial
-    EXPECT_EQ(as_set(free_cells), as_set(insertion.free_keys()));
-    EXPECT_EQ(as_set(occupied_cells), as_set(insertion.occupied_keys()));
+    const std::set<Key> occupied = as_set(insertion.occupied_keys());
+    std::set<Key> free;
+    for (const Key& key : as_set(insertion.ray_keys())) {
+      if (occupied.count(key) == 0) free.insert(key);
+    }
+    EXPECT_EQ(as_set(free_cells), free);
+    EXPECT_EQ(as_set(occupied_cells), occupied);
     expect_same_tree(reference, tree);
   }
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
@@ -134,7 +139,7 @@ TEST_P(ScanVoxelSetsTest, AnEmptyScanChangesNothing) {
   ScanVoxelSets insertion;
   insertion.insert(tree, octomap::Pointcloud(), octomap::point3d(0, 0, 1), 20, GetParam());
   EXPECT_EQ(tree.size(), 0u);
-  EXPECT_TRUE(insertion.free_keys().empty());
+  EXPECT_TRUE(insertion.ray_keys().empty());
   EXPECT_TRUE(insertion.occupied_keys().empty());
 }
 

@@ -1,8 +1,10 @@
 // MUMPS 5.5 (Debian 12's, under Ipopt) ends every factorisation and every solve by working
 // out how large a save of its whole state to disk (its JOB=7 save/restore) would be:
 // DMUMPS_COMPUTE_MEMORY_SAVE walks the structure's ~220 members, matching their names as
-// strings. On the ~180-row KKT systems of the NMPC that is as much as the factorisation:
-// 19 % of the lunar_paper baseline mission's main thread (perf), 10 % of the energy one's.
+// strings. On the ~180-row KKT systems of the NMPC that is a large share of each call: perf
+// put it at up to 19 % of the lunar_paper baseline mission's main thread; answering it here
+// took that mission 5.24-5.33 -> 4.72-4.83 s of wall time, the energy one 3.72-3.97 ->
+// 3.59-3.72 s (docs/mission_speed.md).
 // The result only fills informational outputs (RINFO(7:8), RINFOG(17:18), KEEP8(55:58));
 // Ipopt never saves a MUMPS instance, and no control skips the computation.
 //
