@@ -297,7 +297,8 @@ TEST(Faults, AKilledPlannerLeavesTheControllerOnItsTrajectoryAndItsRespawnTakesT
   const size_t respawned = mission.wait_for_respawn("planner", planner, 10s);
   ASSERT_NE(respawned, std::string::npos) << mission.output();
   EXPECT_NE(mission.wait_for_line("planner", "planned", 20s, respawned), "")
-      << "the respawned planner took the goal again\n" << mission.output();
+      << "the respawned planner took the goal again\n" << mission.output()
+      << diagnosis_of(last_pid_of(mission.output(), "planner"));
   mission.expect_goal_reached_within_the_cap();
   EXPECT_EQ(line_with(mission.output_at_end(), 0, "terrain_sim", "deadman: no /cmd_vel"), "") << "the controller never stopped";
 }
