@@ -19,6 +19,7 @@ add_library(rtgnav_core SHARED
   src/clock.cpp
   src/component.cpp
   src/context.cpp
+  src/dead_shared_memory.cpp
   src/fresh_participant_id.cpp
   src/executor.cpp
   src/graph.cpp
@@ -27,6 +28,7 @@ add_library(rtgnav_core SHARED
   src/install_prefixes.cpp
   src/intra_process.cpp
   src/logger.cpp
+  src/mapped_files.cpp
   src/message_definition.cpp
   src/message_yaml.cpp
   src/names.cpp

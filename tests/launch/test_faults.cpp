@@ -11,6 +11,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,7 @@
 #include "rtgnav_core/node.hpp"
 #include "rtgnav_msgs/msg/power_status.hpp"
 #include "rtgnav_testing/child_process.hpp"
+#include "rtgnav_testing/shared_memory_locks.hpp"
 
 using namespace std::chrono_literals;
 using rtgnav_test::ChildProcess;
@@ -119,6 +122,7 @@ class LaunchedMission {
   pid_t kill_component(const std::string& name) {
     const pid_t pid = last_pid_of(launch_.output(), name);
     killed_at_ = launch_.output().size();
+    if (pid > 0) killed_segment_locks_ = rtgnav_test::segment_locks_held_by(pid);
     if (pid > 0 && ::kill(pid, SIGKILL) != 0) return 0;
     return pid;
   }
@@ -181,6 +185,12 @@ class LaunchedMission {
     // With planner and controller 8 W under the cap, 212 runs here drew 191.6-197.8 W, their
     // peaks mostly away from the kill and the respawn (README, "Faults").
     EXPECT_LE(run["p_tmax_w"].as<double>(), cap_w);
+    // The killed process's shared memory: its segment removed (by the others' Fast DDS, which
+    // had it mapped, or by the launcher's sweep; dead_shared_memory.hpp).
+    EXPECT_FALSE(killed_segment_locks_.empty()) << "the killed participant had a segment in /dev/shm";
+    for (const std::string& lock : killed_segment_locks_) {
+      EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + lock.substr(0, lock.size() - 3))) << lock << " left in /dev/shm";
+    }
     return run;
   }
 
@@ -230,6 +240,7 @@ class LaunchedMission {
   double speed_m_s_ = 0, battery_soc_ = -1, energy_consumed_wh_ = 0;
   size_t power_statuses_ = 0;
   size_t killed_at_ = 0;
+  std::set<std::string> killed_segment_locks_;
   std::string output_at_end_;
 };
 

@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 
 #include "rtgnav_testing/child_process.hpp"
+#include "rtgnav_testing/shared_memory_locks.hpp"
 
 using namespace std::chrono_literals;
 using rtgnav_test::ChildProcess;
@@ -113,6 +115,42 @@ TEST_F(LaunchTest, ARespawningProcessComesBackAfterItDies) {
       << launch.output();
   EXPECT_EQ(launch.interrupt(20s), 0);
   EXPECT_FALSE(alive(second));
+}
+
+// A process killed leaves Fast DDS's shared memory in /dev/shm. Participants that read from
+// it remove its segment themselves (Fast DDS's watchdog: 2-4 s after a killed perception's
+// death in a launched mission); one no one read from, as this lone talker's, stays for good
+// but for the launcher, which sweeps 3 s after a death (dead_shared_memory.hpp).
+TEST_F(LaunchTest, TheSharedMemoryAKilledProcessLeftIsRemoved) {
+  ChildProcess launch(RTGNAV_EXE, {"launch", write(R"yaml(launch:
+- node:
+    pkg: rtgnav_core
+    exec: talker
+    param: [{name: period_s, value: 0.1}]
+    respawn: true
+    respawn_delay: 1.0
+)yaml")});
+  ASSERT_TRUE(wait_until([&] { return started_pids(launch.output(), "talker-1").size() == 1; }, 20s)) << launch.output();
+  const pid_t talker = started_pids(launch.output(), "talker-1")[0];
+  std::set<std::string> segment_locks;
+  ASSERT_TRUE(wait_until([&] { return !(segment_locks = rtgnav_test::segment_locks_held_by(talker)).empty(); }, 10s))
+      << launch.output();
+  kill(talker, SIGKILL);
+  // The sweep after the death (the launch's first may have removed what an earlier run left).
+  EXPECT_TRUE(wait_until([&] {
+    const std::string out = launch.output();
+    const size_t died = out.find("[talker-1]: process has died");
+    return died != std::string::npos && out.find("that dead participants left in /dev/shm", died) != std::string::npos;
+  }, 10s)) << launch.output();
+  for (const std::string& lock : segment_locks) {
+    EXPECT_FALSE(fs::exists("/dev/shm/" + lock)) << lock;
+    EXPECT_FALSE(fs::exists("/dev/shm/" + lock.substr(0, lock.size() - 3))) << lock;
+  }
+  ASSERT_EQ(started_pids(launch.output(), "talker-1").size(), 2u) << launch.output();
+  const std::set<std::string> respawned_locks = rtgnav_test::segment_locks_held_by(started_pids(launch.output(), "talker-1")[1]);
+  EXPECT_FALSE(respawned_locks.empty()) << "the respawned talker's own segment";
+  for (const std::string& lock : respawned_locks) EXPECT_TRUE(fs::exists("/dev/shm/" + lock.substr(0, lock.size() - 3))) << lock;
+  EXPECT_EQ(launch.interrupt(20s), 0);
 }
 
 TEST_F(LaunchTest, ARequiredProcessDyingEndsTheLaunchWithAnError) {

@@ -1,5 +1,7 @@
 #include "fresh_participant_id.hpp"
 
+#include "mapped_files.hpp"
+
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <sys/file.h>
@@ -12,7 +14,6 @@
 #include <thread>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 namespace rtgnav {
@@ -32,24 +33,15 @@ bool udp_port_free(uint32_t port) {
   return bound;
 }
 
-// The Fast DDS shared-memory ports (/dev/shm/fastrtps_port<N>) some live process has mapped:
-// read from every /proc/<pid>/maps this process may read (its own user's, or all as root).
+// The Fast DDS shared-memory ports (/dev/shm/fastrtps_port<N>) some live process has mapped.
 std::set<uint32_t> shm_ports_mapped(const std::string& shm_directory) {
   std::set<uint32_t> ports;
   const std::string prefix = shm_directory + "/fastrtps_port";
-  std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator("/proc", error)) {
-    const std::string pid = entry.path().filename().string();
-    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream maps(entry.path() / "maps");
-    for (std::string line; std::getline(maps, line);) {
-      const size_t at = line.find(prefix);
-      if (at == std::string::npos) continue;
-      const size_t digits = at + prefix.size();
-      const size_t end = line.find_first_not_of("0123456789", digits);
-      if (end == digits) continue;  // fastrtps_port<N>_el and such have digits first too
-      ports.insert(static_cast<uint32_t>(std::stoul(line.substr(digits, end - digits))));
-    }
+  for (const std::string& path : files_mapped_under(shm_directory).paths) {
+    if (path.rfind(prefix, 0) != 0) continue;
+    const std::string digits = path.substr(prefix.size());
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;  // fastrtps_port<N>_el and such
+    ports.insert(static_cast<uint32_t>(std::stoul(digits)));
   }
   return ports;
 }

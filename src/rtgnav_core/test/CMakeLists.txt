@@ -19,7 +19,8 @@ add_dependencies(test_core_nodes rtgnav_demo_components)
 # Across processes over DDS (loopback only).
 add_executable(flood_publisher flood_publisher.cpp)
 target_link_libraries(flood_publisher PRIVATE rtgnav_core std_msgs::std_msgs)
-add_executable(test_core_dds test_dds.cpp test_humble_discovery_info.cpp test_fresh_participant_id.cpp)
+add_executable(test_core_dds test_dds.cpp test_humble_discovery_info.cpp test_fresh_participant_id.cpp
+  test_dead_shared_memory.cpp)
 # Internal headers under test, and rtgnav_testing's header-only process helpers (that
 # package is built after this one).
 target_include_directories(test_core_dds PRIVATE ../src ../../rtgnav_testing/include)

@@ -15,6 +15,8 @@
 #include <optional>
 #include <vector>
 
+#include "rtgnav_core/dead_shared_memory.hpp"
+
 namespace rtgnav_tools {
 namespace {
 
@@ -127,9 +129,11 @@ class Supervisor {
   }
 
   int run() {
+    remove_dead_shared_memory();  // what an earlier run's killed processes left
     for (auto& child : children_) start(child);
     while (!shutting_down_ && any_running_or_respawning()) step(std::chrono::milliseconds(100));
     if (shutting_down_) shut_down();
+    remove_dead_shared_memory();  // of any it had to kill
     return exit_code_;
   }
 
@@ -166,6 +170,21 @@ class Supervisor {
     for (auto& child : children_) {
       if (!shutting_down_ && child.respawn_at && Clock::now() >= *child.respawn_at) start(child);
     }
+    if (sweep_at_ && Clock::now() >= *sweep_at_) {
+      sweep_at_.reset();
+      remove_dead_shared_memory();
+    }
+  }
+
+  // A process that died without closing its participants (a signal, a crash) leaves Fast
+  // DDS's shared memory in /dev/shm for good (dead_shared_memory.hpp).
+  void remove_dead_shared_memory() {
+    const rtgnav::RemovedSharedMemory removed = rtgnav::remove_dead_shared_memory();
+    if (removed.files.empty()) return;
+    char message[160];
+    std::snprintf(message, sizeof message, "removed %zu shared-memory files (%.2f MB) that dead participants left in /dev/shm",
+                  removed.files.size(), static_cast<double>(removed.bytes) / 1e6);
+    log("INFO", "launch", message);
   }
 
   void reap() {
@@ -183,6 +202,9 @@ class Supervisor {
         log("INFO", description.label, "process has finished cleanly [pid " + std::to_string(child.pid) + "]");
       } else {
         log("ERROR", description.label, "process has died [pid " + std::to_string(child.pid) + ", " + how + "]");
+        // Its segments once the others have let go of them: their watchdog unmaps a dead
+        // participant's within about a second.
+        if (!sweep_at_) sweep_at_ = Clock::now() + kSweepAfterDeath;
       }
       if (shutting_down_) continue;
       if (description.required) {
@@ -216,8 +238,11 @@ class Supervisor {
     while (any_running_or_respawning()) step(std::chrono::milliseconds(20));  // the last output
   }
 
+  static constexpr std::chrono::seconds kSweepAfterDeath{3};
+
   SupervisorOptions options_;
   std::vector<Child> children_;
+  std::optional<Clock::time_point> sweep_at_;
   bool shutting_down_ = false;
   int exit_code_ = 0;
 };

@@ -101,6 +101,15 @@ class ChildProcess {
     return interrupt();
   }
 
+  pid_t pid() const { return pid_; }
+
+  // Sends `signal` (SIGKILL: a crash) and reaps the child.
+  void kill_and_reap(int signal) {
+    kill(pid_, signal);
+    waitpid(pid_, nullptr, 0);
+    exited_ = true;
+  }
+
   std::string output() const {
     std::ifstream in(output_path_);
     std::stringstream text;
