@@ -8,8 +8,8 @@
 #include <map>
 #include <regex>
 
-#include "dead_shared_memory_judged.hpp"
 #include "fresh_participant_id.hpp"
+#include "mapped_files.hpp"
 
 namespace rtgnav {
 namespace {
@@ -25,17 +25,13 @@ bool lock_free(const fs::path& path) {
   return free;
 }
 
-// The set a file belongs to: the segment, port or data-sharing segment it is, or is the lock
-// or mutex of ("" for anything else).
+// The set a file belongs to: the segment or port it is, or is the lock or mutex of ("" for
+// anything else).
 std::string set_of(const std::string& name) {
   static const std::regex segment("^(fastrtps_[0-9a-f]{16})(_el|_sl)?$");
   static const std::regex port("^(?:sem\\.)?(fastrtps_port[0-9]+)(_el|_sl|_mutex)?$");
-  static const std::regex data_sharing("^(fast_datasharing_[0-9a-f.]+_[0-9.]+)$");
   std::smatch match;
-  if (std::regex_match(name, match, segment) || std::regex_match(name, match, port) ||
-      std::regex_match(name, match, data_sharing)) {
-    return match[1];
-  }
+  if (std::regex_match(name, match, segment) || std::regex_match(name, match, port)) return match[1];
   return "";
 }
 
@@ -47,11 +43,7 @@ bool is_lock(const std::string& name) {
 
 RemovedSharedMemory remove_dead_shared_memory(const std::string& directory, std::chrono::seconds min_age) {
   const ParticipantIdLock no_participant_starts(directory.c_str());
-  return remove_dead_shared_memory(directory, min_age, files_mapped_under(directory));
-}
-
-RemovedSharedMemory remove_dead_shared_memory(const std::string& directory, std::chrono::seconds min_age,
-                                              const MappedFiles& mapped) {
+  const std::set<std::string> mapped = files_mapped_under(directory);
   RemovedSharedMemory removed;
   std::map<std::string, std::vector<std::string>> sets;
   std::error_code error;
@@ -62,19 +54,21 @@ RemovedSharedMemory remove_dead_shared_memory(const std::string& directory, std:
   }
   const auto now = fs::file_time_type::clock::now();
   for (const auto& [set, names] : sets) {
-    bool dead = true, locked_by_a_file = false;
+    bool dead = true, has_a_lock = false;
     for (const std::string& name : names) {
       const fs::path path = fs::path(directory) / name;
       std::error_code ignored;
       const auto written = fs::last_write_time(path, ignored);
       if (ignored || now - written < min_age) dead = false;
-      if (mapped.paths.count(path.string())) dead = false;
+      if (mapped.count(path.string())) dead = false;
       if (is_lock(name)) {
-        locked_by_a_file = true;
+        has_a_lock = true;
         if (!lock_free(path)) dead = false;
       }
     }
-    if (!dead || (!mapped.every_process_read && !locked_by_a_file)) continue;
+    // Without a lock nothing says its owner is gone: a process this one cannot see (another
+    // PID namespace sharing /dev/shm, another user's) may map it.
+    if (!dead || !has_a_lock) continue;
     for (const std::string& name : names) {
       const fs::path path = fs::path(directory) / name;
       std::error_code failed;

@@ -37,7 +37,7 @@ bool udp_port_free(uint32_t port) {
 std::set<uint32_t> shm_ports_mapped(const std::string& shm_directory) {
   std::set<uint32_t> ports;
   const std::string prefix = shm_directory + "/fastrtps_port";
-  for (const std::string& path : files_mapped_under(shm_directory).paths) {
+  for (const std::string& path : files_mapped_under(shm_directory)) {
     if (path.rfind(prefix, 0) != 0) continue;
     const std::string digits = path.substr(prefix.size());
     if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;  // fastrtps_port<N>_el and such

@@ -1,6 +1,7 @@
-// The files under a directory that live processes have mapped, read from /proc/<pid>/maps:
-// how rtgnav tells a Fast DDS shared-memory file still in use from one a dead participant
-// left (fresh_participant_id.cpp, dead_shared_memory.cpp).
+// The files under a directory that live processes have mapped, read from every
+// /proc/<pid>/maps this process may read (its own user's, or all as root): how rtgnav tells a
+// Fast DDS shared-memory file still in use from one a dead participant left
+// (fresh_participant_id.cpp, dead_shared_memory.cpp).
 #pragma once
 
 #include <set>
@@ -8,11 +9,7 @@
 
 namespace rtgnav {
 
-struct MappedFiles {
-  std::set<std::string> paths;   // "<directory>/<name>" as /proc/<pid>/maps shows them
-  bool every_process_read = true;  // false: some process's maps could not be read (another user's)
-};
-
-MappedFiles files_mapped_under(const std::string& directory);
+// "<directory>/<name>" as /proc/<pid>/maps shows them.
+std::set<std::string> files_mapped_under(const std::string& directory);
 
 }  // namespace rtgnav

@@ -1,6 +1,6 @@
 // remove_dead_shared_memory (dead_shared_memory.hpp): in a directory of the test's own, the
-// file sets of dead participants go and those in use stay (locked, mapped, too young, not
-// Fast DDS's); in /dev/shm, the segment of a real participant killed with SIGKILL goes, and
+// file sets of dead participants go and the others stay (locked, mapped, too young, without
+// a lock, not Fast DDS's); in /dev/shm, the segment of a real participant killed with SIGKILL goes, and
 // the live participant's of this process stays.
 #include <gtest/gtest.h>
 #include <fcntl.h>
@@ -14,7 +14,6 @@
 #include <set>
 
 #include "rtgnav_core/context.hpp"
-#include "dead_shared_memory_judged.hpp"
 #include "rtgnav_core/dead_shared_memory.hpp"
 #include "rtgnav_testing/child_process.hpp"
 #include "rtgnav_testing/shared_memory_locks.hpp"
@@ -39,11 +38,8 @@ class DeadSharedMemory : public ::testing::Test {
     fs::last_write_time(directory_ / name, fs::file_time_type::clock::now() - age);
   }
   bool exists(const std::string& name) const { return fs::exists(directory_ / name); }
-  // A sweep as a process that read every /proc/<pid>/maps, or not (as here: not pid 1's).
-  rtgnav::RemovedSharedMemory sweep(std::chrono::seconds min_age, bool every_process_read) const {
-    rtgnav::MappedFiles mapped = rtgnav::files_mapped_under(directory_.string());
-    mapped.every_process_read = every_process_read;
-    return rtgnav::remove_dead_shared_memory(directory_.string(), min_age, mapped);
+  rtgnav::RemovedSharedMemory sweep(std::chrono::seconds min_age) const {
+    return rtgnav::remove_dead_shared_memory(directory_.string(), min_age);
   }
 
   fs::path directory_;
@@ -55,14 +51,17 @@ TEST_F(DeadSharedMemory, RemovesTheSetsOfDeadParticipantsAndKeepsThoseInUse) {
   make("fastrtps_port7413", 1024);          // a port, its lock and its mutex: dead
   make("fastrtps_port7413_el");
   make("sem.fastrtps_port7413_mutex", 32);
-  make("fast_datasharing_01.0f.78.fd.00.16.db.4b.04.00.00.00_0.0.3.4", 512);  // dead
-  make("fastrtps_port7415", 1024);          // a port a writer made, mapped by a live process
+  make("fastrtps_port7415", 1024);          // a dead reader's port a live writer maps
+  make("fastrtps_port7415_el");
   make("fastrtps_aaaaaaaaaaaaaaaa", 4096);  // a segment whose owner lives (holds its lock)
   make("fastrtps_aaaaaaaaaaaaaaaa_el");
   make("fastrtps_port7417", 1024);          // a port read shared by a live process (_sl)
   make("fastrtps_port7417_sl");
-  make("fastrtps_bbbbbbbbbbbbbbbb", 4096, 0s);  // a segment being created right now
+  make("fastrtps_bbbbbbbbbbbbbbbb", 4096, 0s);  // a segment being made right now
   make("fastrtps_bbbbbbbbbbbbbbbb_el", 0, 0s);
+  make("fastrtps_port7419", 1024);          // no lock: a port a writer made (nothing says it is dead)
+  make("sem.fastrtps_port7419_mutex", 32);
+  make("fast_datasharing_01.0f.78.fd.00.16.db.4b.04.00.00.00_0.0.3.4", 512);  // no lock either
   make("rtgnav_participant_ids.lock");      // not Fast DDS's
   make("other_application_segment", 100);
 
@@ -76,45 +75,33 @@ TEST_F(DeadSharedMemory, RemovesTheSetsOfDeadParticipantsAndKeepsThoseInUse) {
   const int reader_lock = open((directory_ / "fastrtps_port7417_sl").c_str(), O_RDONLY);
   ASSERT_EQ(flock(reader_lock, LOCK_SH | LOCK_NB), 0);
 
-  const rtgnav::RemovedSharedMemory removed = sweep(5s, true);
-  std::set<std::string> names(removed.files.begin(), removed.files.end());
-  EXPECT_EQ(names, (std::set<std::string>{"fastrtps_0123456789abcdef", "fastrtps_0123456789abcdef_el",
-                                          "fastrtps_port7413", "fastrtps_port7413_el", "sem.fastrtps_port7413_mutex",
-                                          "fast_datasharing_01.0f.78.fd.00.16.db.4b.04.00.00.00_0.0.3.4"}));
-  EXPECT_EQ(removed.bytes, 4096u + 1024u + 32u + 512u);
-  for (const char* kept : {"fastrtps_port7415", "fastrtps_aaaaaaaaaaaaaaaa", "fastrtps_aaaaaaaaaaaaaaaa_el",
-                           "fastrtps_port7417", "fastrtps_port7417_sl", "fastrtps_bbbbbbbbbbbbbbbb",
-                           "rtgnav_participant_ids.lock", "other_application_segment"}) {
+  const rtgnav::RemovedSharedMemory removed = sweep(5s);
+  EXPECT_EQ(std::set<std::string>(removed.files.begin(), removed.files.end()),
+            (std::set<std::string>{"fastrtps_0123456789abcdef", "fastrtps_0123456789abcdef_el", "fastrtps_port7413",
+                                   "fastrtps_port7413_el", "sem.fastrtps_port7413_mutex"}));
+  EXPECT_EQ(removed.bytes, 4096u + 1024u + 32u);
+  const std::vector<std::string> lockless = {"fastrtps_port7419", "sem.fastrtps_port7419_mutex",
+                                             "fast_datasharing_01.0f.78.fd.00.16.db.4b.04.00.00.00_0.0.3.4",
+                                             "rtgnav_participant_ids.lock", "other_application_segment"};
+  for (const std::string& kept : lockless) EXPECT_TRUE(exists(kept)) << kept;
+  for (const char* kept : {"fastrtps_port7415", "fastrtps_port7415_el", "fastrtps_aaaaaaaaaaaaaaaa",
+                           "fastrtps_aaaaaaaaaaaaaaaa_el", "fastrtps_port7417", "fastrtps_port7417_sl",
+                           "fastrtps_bbbbbbbbbbbbbbbb", "fastrtps_bbbbbbbbbbbbbbbb_el"}) {
     EXPECT_TRUE(exists(kept)) << kept;
   }
 
-  // Their owners gone (the lock let go, the mapping undone), the next sweep takes them too;
-  // the young segment once old enough (min_age 0 here).
+  // Their owners gone (the locks let go, the mapping undone), the next sweep takes them too,
+  // the young segment once old enough (min_age 0 here); the lockless sets stay.
   close(owner_lock);
   close(reader_lock);
   munmap(mapped, 1024);
   close(mapped_fd);
-  const rtgnav::RemovedSharedMemory later = sweep(0s, true);
-  EXPECT_EQ(later.files.size(), 7u);
-  for (const char* gone : {"fastrtps_port7415", "fastrtps_aaaaaaaaaaaaaaaa", "fastrtps_port7417_sl", "fastrtps_bbbbbbbbbbbbbbbb"}) {
-    EXPECT_FALSE(exists(gone)) << gone;
-  }
-  EXPECT_TRUE(exists("other_application_segment"));
-  EXPECT_TRUE(exists("rtgnav_participant_ids.lock"));
-}
-
-// Where some process's maps could not be read, a set without a lock file might be mapped by
-// it: kept. A lock file's free lock still says its owner is gone.
-TEST_F(DeadSharedMemory, WithoutEveryProcessMapsOnlyTheLockedSetsAreJudged) {
-  make("fastrtps_0123456789abcdef", 4096);
-  make("fastrtps_0123456789abcdef_el");
-  make("fastrtps_port7415", 1024);  // a port a writer made, unmapped here
-  make("fast_datasharing_01.0f.78.fd.00.16.db.4b.04.00.00.00_0.0.3.4", 512);
-  const rtgnav::RemovedSharedMemory removed = sweep(5s, false);
-  EXPECT_EQ(std::set<std::string>(removed.files.begin(), removed.files.end()),
-            (std::set<std::string>{"fastrtps_0123456789abcdef", "fastrtps_0123456789abcdef_el"}));
-  EXPECT_TRUE(exists("fastrtps_port7415"));
-  EXPECT_TRUE(exists("fast_datasharing_01.0f.78.fd.00.16.db.4b.04.00.00.00_0.0.3.4"));
+  const rtgnav::RemovedSharedMemory later = sweep(0s);
+  EXPECT_EQ(std::set<std::string>(later.files.begin(), later.files.end()),
+            (std::set<std::string>{"fastrtps_port7415", "fastrtps_port7415_el", "fastrtps_aaaaaaaaaaaaaaaa",
+                                   "fastrtps_aaaaaaaaaaaaaaaa_el", "fastrtps_port7417", "fastrtps_port7417_sl",
+                                   "fastrtps_bbbbbbbbbbbbbbbb", "fastrtps_bbbbbbbbbbbbbbbb_el"}));
+  for (const std::string& kept : lockless) EXPECT_TRUE(exists(kept)) << kept;
 }
 
 // A participant killed in another process: its segment (its _el lock, found in /proc/locks)
