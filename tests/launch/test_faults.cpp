@@ -63,11 +63,19 @@ std::string line_with(const std::string& text, size_t from, const std::string& w
 }
 
 // For a respawn that stays silent: where each thread of the process waits (gdb), the UDP
-// sockets of the launch's processes and the shared-memory files of Fast DDS.
-std::string diagnosis_of(pid_t pid) {
-  return "\nthe respawned process's threads:\n" +
+// sockets of the launch's processes, the shared-memory files of Fast DDS, and the graph as a
+// new participant sees it (is the respawned node there, with its endpoints?). A silent
+// planner of 2026-12-22 had taken a fresh participant id (7, its old 1 avoided), not the
+// dead one's ports, and idled in its executor.
+std::string diagnosis_of(pid_t pid, const std::string& node = "") {
+  std::string text = "\nthe respawned process's threads:\n" +
          rtgnav_test::output_of("gdb -p " + std::to_string(pid) + " -batch -ex 'thread apply all bt' 2>&1 | grep -v '^\\[New LWP'") +
          "\nUDP sockets:\n" + rtgnav_test::output_of("ss -uapn 2>&1") + "\n/dev/shm:\n" + rtgnav_test::output_of("ls -la /dev/shm 2>&1");
+  if (!node.empty()) {
+    text += "\nthe graph seen by a new participant:\n" + rtgnav_test::output_of(std::string(RTGNAV_EXE) + " node --spin-time 2 list 2>&1") +
+            rtgnav_test::output_of(std::string(RTGNAV_EXE) + " node --spin-time 2 info /" + node + " 2>&1");
+  }
+  return text;
 }
 
 // Each thread's kernel wait of a process, read from /proc without stopping it.
@@ -268,7 +276,7 @@ TEST(Faults, AKilledControllerIsStoppedByTheDeadmanAndItsRespawnReachesTheGoal) 
   const size_t respawned = mission.wait_for_respawn("nmpc_tracker", controller, 10s);
   ASSERT_NE(respawned, std::string::npos) << mission.output();
   const bool tracking = mission.wait_for_line("nmpc_tracker", "tracking trajectory", 15s, respawned) != "";
-  EXPECT_TRUE(tracking) << mission.output() << diagnosis_of(last_pid_of(mission.output(), "nmpc_tracker"));
+  EXPECT_TRUE(tracking) << mission.output() << diagnosis_of(last_pid_of(mission.output(), "nmpc_tracker"), "nmpc_tracker");
   mission.expect_goal_reached_within_the_cap();
   EXPECT_EQ(count_of(mission.output_at_end(), "deadman: no /cmd_vel"), 1u) << "the deadman braked once: at the kill";
 }
@@ -287,7 +295,7 @@ TEST(Faults, AKilledPerceptionLeavesThePlannerOnTheLastMapUntilItsRespawnMapsAga
   EXPECT_GT(mission.speed_m_s(), 0.2) << "the rover drives on while the map is stale";
   EXPECT_NE(mission.wait_for_respawn("terrain_perception", perception, 10s), std::string::npos) << mission.output();
   const bool mapped = mission.wait_for_line("planner", "/terrain/map is back", 15s) != "";
-  EXPECT_TRUE(mapped) << mission.output() << diagnosis_of(last_pid_of(mission.output(), "terrain_perception"));
+  EXPECT_TRUE(mapped) << mission.output() << diagnosis_of(last_pid_of(mission.output(), "terrain_perception"), "terrain_perception");
   mission.expect_goal_reached_within_the_cap();
   EXPECT_EQ(line_with(mission.output_at_end(), 0, "terrain_sim", "deadman: no /cmd_vel"), "") << "the controller never stopped";
 }
@@ -309,7 +317,7 @@ TEST(Faults, AKilledPlannerLeavesTheControllerOnItsTrajectoryAndItsRespawnTakesT
   ASSERT_NE(respawned, std::string::npos) << mission.output();
   EXPECT_NE(mission.wait_for_line("planner", "planned", 20s, respawned), "")
       << "the respawned planner took the goal again\n" << mission.output()
-      << diagnosis_of(last_pid_of(mission.output(), "planner"));
+      << diagnosis_of(last_pid_of(mission.output(), "planner"), "planner");
   mission.expect_goal_reached_within_the_cap();
   EXPECT_EQ(line_with(mission.output_at_end(), 0, "terrain_sim", "deadman: no /cmd_vel"), "") << "the controller never stopped";
 }
