@@ -118,7 +118,7 @@ TEST_F(LaunchTest, ARespawningProcessComesBackAfterItDies) {
 }
 
 // A process killed leaves Fast DDS's shared memory in /dev/shm. Participants that read from
-// it remove its segment themselves (Fast DDS's watchdog: 2-4 s after a killed perception's
+// it remove its segment themselves (Fast DDS's watchdog: 2.2-4.2 s after a killed perception's
 // death in a launched mission); one no one read from, as this lone talker's, stays for good
 // but for the launcher, which sweeps 3 s after a death (dead_shared_memory.hpp).
 TEST_F(LaunchTest, TheSharedMemoryAKilledProcessLeftIsRemoved) {

@@ -170,8 +170,11 @@ class Supervisor {
     for (auto& child : children_) {
       if (!shutting_down_ && child.respawn_at && Clock::now() >= *child.respawn_at) start(child);
     }
-    if (sweep_at_ && Clock::now() >= *sweep_at_) {
-      sweep_at_.reset();
+    // One sweep for every death due by now (a second death within the first's 3 s gets its own).
+    const auto now = Clock::now();
+    const auto due = std::remove_if(sweeps_at_.begin(), sweeps_at_.end(), [&](Clock::time_point at) { return at <= now; });
+    if (due != sweeps_at_.end()) {
+      sweeps_at_.erase(due, sweeps_at_.end());
       remove_dead_shared_memory();
     }
   }
@@ -204,7 +207,7 @@ class Supervisor {
         log("ERROR", description.label, "process has died [pid " + std::to_string(child.pid) + ", " + how + "]");
         // Its segments once the others have let go of them: their watchdog unmaps a dead
         // participant's within about a second.
-        if (!sweep_at_) sweep_at_ = Clock::now() + kSweepAfterDeath;
+        sweeps_at_.push_back(Clock::now() + kSweepAfterDeath);
       }
       if (shutting_down_) continue;
       if (description.required) {
@@ -242,7 +245,7 @@ class Supervisor {
 
   SupervisorOptions options_;
   std::vector<Child> children_;
-  std::optional<Clock::time_point> sweep_at_;
+  std::vector<Clock::time_point> sweeps_at_;
   bool shutting_down_ = false;
   int exit_code_ = 0;
 };
