@@ -7,6 +7,8 @@ include(CTest)
 if(NOT BUILD_TESTING)
   return()
 endif()
+find_package(rtgnav_cmake REQUIRED)
+rtgnav_compile_tests_at_o1()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -8,6 +8,7 @@
   <license>Apache-2.0</license>
 
   <buildtool_depend>cmake</buildtool_depend>
+  <buildtool_depend>rtgnav_cmake</buildtool_depend>
 
   <test_depend>builtin_interfaces</test_depend>
   <test_depend>std_msgs</test_depend>

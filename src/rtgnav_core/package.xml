@@ -8,6 +8,7 @@
   <license>Apache-2.0</license>
 
   <buildtool_depend>cmake</buildtool_depend>
+  <buildtool_depend>rtgnav_cmake</buildtool_depend>
 
   <depend>builtin_interfaces</depend>
   <depend>rosgraph_msgs</depend>

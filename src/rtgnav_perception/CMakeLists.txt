@@ -44,6 +44,7 @@ rtgnav_install_library(TARGETS rtgnav_perception rtgnav_perception_components
 
 include(CTest)
 if(BUILD_TESTING)
+  rtgnav_compile_tests_at_o1()
   find_package(GTest REQUIRED)
   find_package(rtgnav_sim REQUIRED)
   include(GoogleTest)

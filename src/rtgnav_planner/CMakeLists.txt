@@ -38,6 +38,7 @@ rtgnav_install_library(TARGETS rtgnav_planner rtgnav_planner_components
 
 include(CTest)
 if(BUILD_TESTING)
+  rtgnav_compile_tests_at_o1()
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_planner_foundations test/test_planner_foundations.cpp test/test_trajectory_evaluation.cpp

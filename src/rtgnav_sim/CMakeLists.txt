@@ -35,6 +35,7 @@ rtgnav_install_library(TARGETS rtgnav_sim rtgnav_sim_components
 
 include(CTest)
 if(BUILD_TESTING)
+  rtgnav_compile_tests_at_o1()
   find_package(GTest REQUIRED)
   find_package(rtgnav_testing REQUIRED)
   include(GoogleTest)

@@ -30,6 +30,7 @@ rtgnav_install_library(TARGETS rtgnav_terrain rtgnav_terrain_messages DEPENDENCI
 
 include(CTest)
 if(BUILD_TESTING)
+  rtgnav_compile_tests_at_o1()
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_terrain test/test_surface_pose.cpp test/test_lunar_terrain.cpp test/test_heightmap_io.cpp)

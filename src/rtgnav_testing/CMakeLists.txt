@@ -19,6 +19,7 @@ rtgnav_install_library(TARGETS rtgnav_testing DEPENDENCIES rtgnav_core GTest)
 
 include(CTest)
 if(BUILD_TESTING)
+  rtgnav_compile_tests_at_o1()
   find_package(std_msgs REQUIRED)
   include(GoogleTest)
   add_executable(test_component_fixture test/test_component_fixture.cpp)

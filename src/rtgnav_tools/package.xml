@@ -8,6 +8,7 @@
   <license>Apache-2.0</license>
 
   <buildtool_depend>cmake</buildtool_depend>
+  <buildtool_depend>rtgnav_cmake</buildtool_depend>
   <depend>rtgnav_perception</depend>
   <depend>rtgnav_sim</depend>
   <depend>rtgnav_terrain</depend>

@@ -1,3 +1,4 @@
+rtgnav_compile_tests_at_o1()
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
