@@ -15,8 +15,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 # Eigen under ASan would switch to its own aligned malloc (see launch_scripts/build.sh).
-# -g1: line tables, all a finding's report needs.
-add_compile_options(-g1 -O1 ${sanitizers} -fsanitize=fuzzer-no-link -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
+add_compile_options(-g -O1 ${sanitizers} -fsanitize=fuzzer-no-link -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
 add_link_options(${sanitizers})
 
 set(rtgnav_src "${CMAKE_CURRENT_SOURCE_DIR}/../../src")

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -22,29 +23,35 @@ namespace {
 
 using Env = std::vector<std::pair<std::string, std::string>>;
 
-// The evaluator's time series around its highest measured power: a real-time peak over the
-// cap that only a CI run showed can then be read from the log.
-void print_samples_around_the_peak(const fs::path& csv) {
+// e_y of a launched real-time run: 0.001-0.108 m seen, and once (2026-12-25, the secured
+// composed launch, a 47.6 s detour) 0.248 m.
+constexpr double kLateralErrorBound_m = 0.15;
+
+// The evaluator's time series around the largest magnitude in `column` (measured_power_w,
+// lateral_error_m): a real-time peak over a bound that only a CI run showed can then be
+// read from the log.
+void print_samples_around_the_peak(const fs::path& csv, const std::string& column_name) {
   std::ifstream in(csv);
   std::string header;
   std::getline(in, header);
-  const size_t at = header.find("measured_power_w");
+  const size_t at = header.find(column_name);
   if (at == std::string::npos) {
-    std::printf("no measured_power_w column in %s\n", csv.c_str());
+    std::printf("no %s column in %s\n", column_name.c_str(), csv.c_str());
     return;
   }
   const auto column = size_t(std::count(header.begin(), header.begin() + long(at), ','));
   std::vector<std::string> rows;
   size_t peak_row = 0;
-  double peak_w = -1;
+  double peak = -1;
   for (std::string row; std::getline(in, row); rows.push_back(row)) {
     std::istringstream fields(row);
     std::string value;
     for (size_t i = 0; i <= column; ++i) std::getline(fields, value, ',');
-    const double w = std::strtod(value.c_str(), nullptr);
-    if (w > peak_w) peak_w = w, peak_row = rows.size();
+    const double magnitude = std::abs(std::strtod(value.c_str(), nullptr));
+    if (magnitude > peak) peak = magnitude, peak_row = rows.size();
   }
-  std::printf("samples around the peak (%.1f W), from %s:\n%s\n", peak_w, csv.c_str(), header.c_str());
+  std::printf("samples around the peak of %s (%.3f), from %s:\n%s\n", column_name.c_str(), peak, csv.c_str(),
+              header.c_str());
   for (size_t i = peak_row > 30 ? peak_row - 30 : 0; i < std::min(rows.size(), peak_row + 10); ++i) {
     std::printf("%s\n", rows[i].c_str());
   }
@@ -72,12 +79,14 @@ YAML::Node run_launched(const std::string& launch_file, const std::vector<std::s
   }
   std::printf("%s: %s\n", launch_file.c_str(), output.substr(json).c_str());  // the measured figures, in the log
   const YAML::Node run = YAML::Load(output.substr(json));
-  if (run.IsMap() && run["p_tmax_w"].as<double>() > run["power_limit_w"].as<double>()) {
-    print_samples_around_the_peak(out / "energy.csv");
-  }
+  const bool over_the_cap = run.IsMap() && run["p_tmax_w"].as<double>() > run["power_limit_w"].as<double>();
+  const bool off_the_path = run.IsMap() && run["e_y_rms_m"].as<double>() >= kLateralErrorBound_m;
+  if (over_the_cap) print_samples_around_the_peak(out / "energy.csv", "measured_power_w");
+  if (off_the_path) print_samples_around_the_peak(out / "energy.csv", "lateral_error_m");
   fs::remove_all(out);
-  if (run.IsMap() && !run["reached_goal"].as<bool>()) {
-    // What the components said (their warnings: no plan, late solves): why the run ended so.
+  if (run.IsMap() && (!run["reached_goal"].as<bool>() || off_the_path)) {
+    // What the components said (their warnings: no plan, late solves): why the run ended so,
+    // or left its path.
     const std::string graph = launch.output();
     std::printf("%s ended '%s'; the graph's output:\n%s\n", launch_file.c_str(), run["ending"].as<std::string>().c_str(),
                 graph.substr(graph.size() > 30000 ? graph.size() - 30000 : 0).c_str());
@@ -100,7 +109,7 @@ void expect_energy_mission(const YAML::Node& run) {
   EXPECT_LE(run["p_pmax_w"].as<double>(), cap_w);
   EXPECT_GE(run["p_pmax_w"].as<double>(), 0.85 * cap_w);
   EXPECT_LE(run["p_tmax_w"].as<double>(), cap_w);
-  EXPECT_LT(run["e_y_rms_m"].as<double>(), 0.15);  // 0.001-0.108 m seen in real time
+  EXPECT_LT(run["e_y_rms_m"].as<double>(), kLateralErrorBound_m);
 }
 
 // The same mission either way, within what real time leaves to chance (19.7-58.7 s were
