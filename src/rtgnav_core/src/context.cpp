@@ -109,6 +109,18 @@ DiscoveryRange discovery_range_from_environment() {
   return DiscoveryRange::Subnet;
 }
 
+// RTGNAV_SHARED_MEMORY=0: the participant talks over UDP only. A process killed while it
+// holds a shared-memory port's mutex (Fast DDS 2.9's are not robust) leaves every sender
+// into that port waiting 1 s a send (seen: the simulator's publishing thread stalled in
+// SharedMemTransport::push_discard after perception was killed); over UDP nothing of a
+// dead process stays locked.
+bool shared_memory_from_environment() {
+  const std::string value = env("RTGNAV_SHARED_MEMORY");
+  if (value.empty() || value == "1") return true;
+  if (value == "0") return false;
+  throw ContextError("RTGNAV_SHARED_MEMORY='" + value + "' is not 0 or 1");
+}
+
 // Forwards Fast DDS discovery of other participants' endpoints to the graph.
 class ParticipantListener : public fdds::DomainParticipantListener {
  public:
@@ -262,14 +274,21 @@ void Context::create_participant() {
   enclave_ = security_settings.enclave;
   const std::string user_data = "enclave=" + enclave_ + ";";  // as rmw_fastrtps announces it
   qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(user_data.begin(), user_data.end()));
-  if (discovery_range_ == DiscoveryRange::Localhost) {
-    // What ROS_LOCALHOST_ONLY=1 makes rmw_fastrtps do: UDP on loopback only, plus shared memory.
+  shared_memory_ = shared_memory_from_environment();
+  if (discovery_range_ == DiscoveryRange::Localhost || !shared_memory_) {
+    // What ROS_LOCALHOST_ONLY=1 makes rmw_fastrtps do: UDP on loopback only, plus shared
+    // memory; Fast DDS's built-in transports are the same without the loopback limit.
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-    udp->interfaceWhiteList.emplace_back("127.0.0.1");
-    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    if (discovery_range_ == DiscoveryRange::Localhost) udp->interfaceWhiteList.emplace_back("127.0.0.1");
     qos.transport().use_builtin_transports = false;
-    qos.transport().user_transports = {shm, udp};
-    if (!security.properties.empty()) receive_discovery_on_one_socket(qos, *udp);
+    qos.transport().user_transports = {udp};
+    if (shared_memory_) {
+      qos.transport().user_transports.insert(qos.transport().user_transports.begin(),
+                                             std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+    }
+    if (discovery_range_ == DiscoveryRange::Localhost && !security.properties.empty()) {
+      receive_discovery_on_one_socket(qos, *udp);
+    }
   }
   std::unique_lock<std::mutex> ids_lock(process_participant_ids_mutex);
   std::optional<ParticipantIdLock> machine_ids_lock;  // held until the participant's ports are bound

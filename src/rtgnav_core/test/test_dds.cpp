@@ -14,6 +14,7 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
+#include <fstream>
 #include <regex>
 #include <set>
 #include <thread>
@@ -108,6 +109,57 @@ TEST_F(DdsTest, TwoProcessesWithTheLocalhostOnlyProfile) {
   ASSERT_TRUE(executor.spin_until([&] { return heard.size() >= 5; }, 10s)) << talker.output();
   EXPECT_EQ(subscription->dds_message_count(), heard.size());
   EXPECT_EQ(talker.interrupt(), 0);
+}
+
+// The shared-memory files a process has mapped (/proc/<pid>/maps): Fast DDS's segments and
+// ports under /dev/shm.
+std::set<std::string> shared_memory_mapped_by(pid_t pid) {
+  std::ifstream maps("/proc/" + std::to_string(pid) + "/maps");
+  std::set<std::string> files;
+  for (std::string line; std::getline(maps, line);) {
+    const size_t at = line.find("/dev/shm/");
+    if (at != std::string::npos) files.insert(line.substr(at));
+  }
+  return files;
+}
+
+// RTGNAV_SHARED_MEMORY=0 (issue 12: a process killed while it held a shared-memory port's
+// mutex stalled its senders): the talker maps no shared memory and is heard over UDP; the
+// same talker without the variable maps its segment and port.
+TEST_F(DdsTest, ATalkerWithoutSharedMemoryIsHeardOverUdp) {
+  ChildProcess without(RTGNAV_TALKER_EXE, {"--ros-args", "-p", "period_s:=0.05"}, {{"RTGNAV_SHARED_MEMORY", "0"}});
+  ChildProcess with(RTGNAV_TALKER_EXE,
+                    {"--ros-args", "-p", "period_s:=0.05", "-r", "chatter:=chatter_shm", "-r", "__node:=talker_shm"});
+  auto context = rtgnav::Context::make();
+  EXPECT_TRUE(context->shared_memory());
+  auto node = std::make_shared<rtgnav::Node>("probe", rtgnav::NodeOptions().with_context(context));
+  std::vector<std::string> heard, heard_shm;
+  auto subscription = node->create_subscription<std_msgs::msg::String>(
+      "chatter", rtgnav::QoS(10), [&](const std_msgs::msg::String& m) { heard.push_back(m.data()); });
+  auto subscription_shm = node->create_subscription<std_msgs::msg::String>(
+      "chatter_shm", rtgnav::QoS(10), [&](const std_msgs::msg::String& m) { heard_shm.push_back(m.data()); });
+  rtgnav::SingleThreadedExecutor executor;
+  executor.add_node(node);
+  ASSERT_TRUE(executor.spin_until([&] { return heard.size() >= 5 && heard_shm.size() >= 5; }, 10s))
+      << without.output() << with.output();
+  EXPECT_EQ(shared_memory_mapped_by(without.pid()), std::set<std::string>{});
+  EXPECT_FALSE(shared_memory_mapped_by(with.pid()).empty());
+  EXPECT_EQ(without.interrupt(), 0);
+  EXPECT_EQ(with.interrupt(), 0);
+}
+
+TEST_F(DdsTest, ABadSharedMemorySettingIsRefusedByName) {
+  ASSERT_EQ(setenv("RTGNAV_SHARED_MEMORY", "off", 1), 0);
+  try {
+    rtgnav::Context::make();
+    ADD_FAILURE() << "RTGNAV_SHARED_MEMORY=off was accepted";
+  } catch (const rtgnav::ContextError& error) {
+    EXPECT_NE(std::string(error.what()).find("RTGNAV_SHARED_MEMORY='off' is not 0 or 1"), std::string::npos)
+        << error.what();
+  }
+  ASSERT_EQ(setenv("RTGNAV_SHARED_MEMORY", "0", 1), 0);
+  EXPECT_FALSE(rtgnav::Context::make()->shared_memory());
+  unsetenv("RTGNAV_SHARED_MEMORY");
 }
 
 // Load (issue 12): 10,000 messages written as fast as publish() returns, on a reliable

@@ -78,6 +78,8 @@ class Context : public std::enable_shared_from_this<Context> {
   int domain_id() const { return domain_id_; }
   size_t gid_size() const { return gid_size_; }
   DiscoveryRange discovery_range() const { return discovery_range_; }
+  // False when RTGNAV_SHARED_MEMORY=0: the participant has no shared-memory transport.
+  bool shared_memory() const { return shared_memory_; }
   const ContextOptions& options() const { return options_; }
   const RosArgs& global_arguments() const { return global_arguments_; }
   // The enclave: ROS_SECURITY_ENCLAVE_OVERRIDE, --enclave, else "/".
@@ -130,6 +132,7 @@ class Context : public std::enable_shared_from_this<Context> {
   int domain_id_ = 0;
   size_t gid_size_ = 16;
   DiscoveryRange discovery_range_ = DiscoveryRange::Subnet;
+  bool shared_memory_ = true;
   std::string enclave_ = "/";
   bool secured_ = false;
   std::unique_ptr<eprosima::fastdds::dds::DomainParticipantListener> participant_listener_;
