@@ -130,6 +130,7 @@ class LaunchedMission {
   pid_t kill_component(const std::string& name) {
     const pid_t pid = last_pid_of(launch_.output(), name);
     killed_at_ = launch_.output().size();
+    killed_name_ = name;
     if (pid > 0) killed_segment_locks_ = rtgnav_test::segment_locks_held_by(pid);
     if (pid > 0 && ::kill(pid, SIGKILL) != 0) return 0;
     return pid;
@@ -193,9 +194,14 @@ class LaunchedMission {
     // With planner and controller 8 W under the cap, 278 runs here drew 191.6-198.5 W, their
     // peaks mostly away from the kill and the respawn (README, "Faults").
     EXPECT_LE(run["p_tmax_w"].as<double>(), cap_w);
-    // The killed process's shared memory: its segment removed (by the others' Fast DDS, which
-    // had it mapped, or by the launcher's sweep; dead_shared_memory.hpp).
-    EXPECT_FALSE(killed_segment_locks_.empty()) << "the killed participant had a segment in /dev/shm";
+    // The killed process's shared memory: perception's none (over UDP only: the launch file's
+    // RTGNAV_SHARED_MEMORY=0); another's segment removed (by the others' Fast DDS, which had
+    // it mapped, or by the launcher's sweep; dead_shared_memory.hpp).
+    if (killed_name_ == "terrain_perception") {
+      EXPECT_TRUE(killed_segment_locks_.empty()) << "perception had a segment in /dev/shm";
+    } else {
+      EXPECT_FALSE(killed_segment_locks_.empty()) << "the killed participant had a segment in /dev/shm";
+    }
     for (const std::string& lock : killed_segment_locks_) {
       EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + lock.substr(0, lock.size() - 3))) << lock << " left in /dev/shm";
     }
@@ -249,6 +255,7 @@ class LaunchedMission {
   size_t power_statuses_ = 0;
   size_t killed_at_ = 0;
   std::set<std::string> killed_segment_locks_;
+  std::string killed_name_;
   std::string output_at_end_;
 };
 
