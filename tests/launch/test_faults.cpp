@@ -191,7 +191,7 @@ class LaunchedMission {
                                                          "respawns and dies again)\n" << graph.substr(0, 6000);
     const double cap_w = run["power_limit_w"].as<double>();
     EXPECT_LE(run["p_pmax_w"].as<double>(), cap_w);
-    // With planner and controller 8 W under the cap, 278 runs here drew 191.6-198.5 W, their
+    // With planner and controller 8 W under the cap, 356 runs here drew at most 199.6 W, their
     // peaks mostly away from the kill and the respawn (README, "Faults").
     EXPECT_LE(run["p_tmax_w"].as<double>(), cap_w);
     // The killed process's shared memory: perception's none (over UDP only: the launch file's

@@ -14,7 +14,6 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
-#include <fstream>
 #include <regex>
 #include <set>
 #include <thread>
@@ -26,6 +25,7 @@
 #include "std_msgs/msg/string.hpp"
 #include "std_msgs/msg/u_int32.hpp"
 #include "rtgnav_testing/child_process.hpp"
+#include "rtgnav_testing/shared_memory_locks.hpp"
 
 using namespace std::chrono_literals;
 using rtgnav_test::ChildProcess;
@@ -111,21 +111,9 @@ TEST_F(DdsTest, TwoProcessesWithTheLocalhostOnlyProfile) {
   EXPECT_EQ(talker.interrupt(), 0);
 }
 
-// The shared-memory files a process has mapped (/proc/<pid>/maps): Fast DDS's segments and
-// ports under /dev/shm.
-std::set<std::string> shared_memory_mapped_by(pid_t pid) {
-  std::ifstream maps("/proc/" + std::to_string(pid) + "/maps");
-  std::set<std::string> files;
-  for (std::string line; std::getline(maps, line);) {
-    const size_t at = line.find("/dev/shm/");
-    if (at != std::string::npos) files.insert(line.substr(at));
-  }
-  return files;
-}
-
 // RTGNAV_SHARED_MEMORY=0 (issue 12: a process killed while it held a shared-memory port's
-// mutex stalled its senders): the talker maps no shared memory and is heard over UDP; the
-// same talker without the variable maps its segment and port.
+// mutex stalled its senders): the talker holds no shared-memory segment and is heard over
+// UDP; the same talker without the variable holds one.
 TEST_F(DdsTest, ATalkerWithoutSharedMemoryIsHeardOverUdp) {
   ChildProcess without(RTGNAV_TALKER_EXE, {"--ros-args", "-p", "period_s:=0.05"}, {{"RTGNAV_SHARED_MEMORY", "0"}});
   ChildProcess with(RTGNAV_TALKER_EXE,
@@ -142,8 +130,8 @@ TEST_F(DdsTest, ATalkerWithoutSharedMemoryIsHeardOverUdp) {
   executor.add_node(node);
   ASSERT_TRUE(executor.spin_until([&] { return heard.size() >= 5 && heard_shm.size() >= 5; }, 10s))
       << without.output() << with.output();
-  EXPECT_EQ(shared_memory_mapped_by(without.pid()), std::set<std::string>{});
-  EXPECT_FALSE(shared_memory_mapped_by(with.pid()).empty());
+  EXPECT_EQ(rtgnav_test::segment_locks_held_by(without.pid()), std::set<std::string>{});
+  EXPECT_FALSE(rtgnav_test::segment_locks_held_by(with.pid()).empty());
   EXPECT_EQ(without.interrupt(), 0);
   EXPECT_EQ(with.interrupt(), 0);
 }
