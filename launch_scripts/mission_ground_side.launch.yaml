@@ -18,6 +18,8 @@ launch:
 - set_env: {name: ROS_SECURITY_ENABLE, value: $(var secure)}
 - set_env: {name: ROS_SECURITY_STRATEGY, value: Enforce}
 - set_env: {name: ROS_SECURITY_KEYSTORE, value: $(var keystore)}
+# Every process over UDP only, as on the rover's side (its file says why).
+- set_env: {name: RTGNAV_SHARED_MEMORY, value: "0"}
 - node:
     pkg: rtgnav_planner
     exec: planner

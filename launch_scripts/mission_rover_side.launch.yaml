@@ -20,6 +20,10 @@ launch:
 - set_env: {name: ROS_SECURITY_ENABLE, value: $(var secure)}
 - set_env: {name: ROS_SECURITY_STRATEGY, value: Enforce}
 - set_env: {name: ROS_SECURITY_KEYSTORE, value: $(var keystore)}
+# Every process over UDP only: a component killed while it held a shared-memory port's
+# mutex (Fast DDS 2.9's are not robust) left the simulator's publishing thread waiting 1 s
+# a send (README, "Faults").
+- set_env: {name: RTGNAV_SHARED_MEMORY, value: "0"}
 - node:
     pkg: rtgnav_sim
     exec: terrain_sim
@@ -42,9 +46,6 @@ launch:
     ros_args: "--enclave /rtgnav/terrain_perception"
     # Below the simulator and the controller: a plan or a scan may wait, a control step not.
     launch-prefix: nice -n 10
-    # Over UDP only: killed while it held a shared-memory port's mutex (Fast DDS 2.9's are
-    # not robust), it left the simulator's publishing thread waiting 1 s a send (README, "Faults").
-    env: [{name: RTGNAV_SHARED_MEMORY, value: "0"}]
     respawn: true
     respawn_delay: $(var respawn_delay)
     param:

@@ -11,7 +11,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <set>
 #include <string>
 #include <vector>
@@ -194,17 +193,9 @@ class LaunchedMission {
     // With planner and controller 8 W under the cap, 356 runs here drew at most 199.6 W, their
     // peaks mostly away from the kill and the respawn (README, "Faults").
     EXPECT_LE(run["p_tmax_w"].as<double>(), cap_w);
-    // The killed process's shared memory: perception's none (over UDP only: the launch file's
-    // RTGNAV_SHARED_MEMORY=0); another's segment removed (by the others' Fast DDS, which had
-    // it mapped, or by the launcher's sweep; dead_shared_memory.hpp).
-    if (killed_name_ == "terrain_perception") {
-      EXPECT_TRUE(killed_segment_locks_.empty()) << "perception had a segment in /dev/shm";
-    } else {
-      EXPECT_FALSE(killed_segment_locks_.empty()) << "the killed participant had a segment in /dev/shm";
-    }
-    for (const std::string& lock : killed_segment_locks_) {
-      EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + lock.substr(0, lock.size() - 3))) << lock << " left in /dev/shm";
-    }
+    // The killed process had no shared memory to leave locked: the split launch runs every
+    // process over UDP only (RTGNAV_SHARED_MEMORY=0 in its side files).
+    EXPECT_TRUE(killed_segment_locks_.empty()) << killed_name_ << " had a segment in /dev/shm";
     return run;
   }
 
