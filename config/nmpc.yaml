@@ -12,6 +12,7 @@ nmpc_tracker:
     deadline_s: 0.025             # a solve past this falls back to the last good solution
     cold_deadline_s: 0.045        # a solve without one (after a stop; several times slower): past this, brake
     max_failures: 3               # fallbacks in a row before braking to a stop
+    linear_solver: eigen_ldlt     # Ipopt's KKT solves: eigen_ldlt (Eigen's sparse LDL^T in MA27's place; 30-40 % faster here) | mumps (Debian's Ipopt's own)
     speed_lag_threshold_m_s: 0.0005 # wheels (odometry) this far below the last command (it came late): solve from their speed; a fallback takes its solved change from it
     power_margin_w: 1.0           # power_aware: the power rows aim this far under the cap (real time: 5.0, nmpc_real_time.yaml)
     power_bias_time_constant_s: 0.05 # power_aware: the bias (measured - model, every /power/measured sample) filtered with this time constant

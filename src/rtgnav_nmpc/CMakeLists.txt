@@ -13,7 +13,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # Debian coinor-libipopt-dev (3.11, MUMPS)
 
 add_library(rtgnav_nmpc SHARED src/unicycle_model.cpp src/tracking_reference.cpp src/nmpc_problem.cpp
-  src/nmpc_controller.cpp src/command_profile.cpp)
+  src/nmpc_controller.cpp src/command_profile.cpp src/eigen_ldlt_as_ma27.cpp)
 add_library(rtgnav_nmpc::rtgnav_nmpc ALIAS rtgnav_nmpc)
 target_include_directories(rtgnav_nmpc PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
@@ -44,7 +44,7 @@ if(BUILD_TESTING)
   find_package(rtgnav_sim REQUIRED)
   include(GoogleTest)
   add_executable(test_nmpc test/test_unicycle_model.cpp test/test_tracking_reference.cpp test/test_nmpc_problem.cpp
-    test/test_nmpc_closed_loop.cpp test/test_command_profile.cpp)
+    test/test_nmpc_closed_loop.cpp test/test_command_profile.cpp test/test_eigen_ldlt_as_ma27.cpp)
   target_link_libraries(test_nmpc PRIVATE rtgnav_nmpc rtgnav_sim::rtgnav_sim GTest::gtest_main)
   gtest_discover_tests(test_nmpc DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
 

@@ -7,7 +7,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
+#include "rtgnav_nmpc/eigen_ldlt_as_ma27.hpp"
 #include "rtgnav_nmpc/unicycle_model.hpp"
 #include "rtgnav_power/motion_power.hpp"
 
@@ -38,19 +40,35 @@ NmpcController::NmpcController(const ControllerConfig& config, const power::Powe
   options->SetNumericValue("tol", config.tolerance);
   options->SetNumericValue("acceptable_tol", 1e-4);
   // Measured with `rtgnav bench nmpc` (README): the adaptive barrier update halves the
-  // iterations of warm-started solves; MUMPS's scaling and its default ordering cost more
-  // than they save on a KKT system of ~150 rows.
+  // iterations of warm-started solves.
   options->SetStringValue("mu_strategy", "adaptive");
-  options->SetIntegerValue("mumps_scaling", 0);
-  options->SetIntegerValue("mumps_pivot_order", 0);
-  options->SetIntegerValue("mumps_permuting_scaling", 0);
-  // Each MUMPS call carries a fixed cost (its memory bookkeeping, the save sizes since
-  // skipped by rtgnav_planner's mumps_memory_save.cpp) that dwarfs the numbers of a ~180-row
-  // system: no iterative refinement unless a solve's residual asks for it (Ipopt
-  // still checks every one against residual_ratio_max). Solves 2.34 -> 2.16 ms on the
-  // lunar_paper energy mission, 6.4 -> 5.1 ms on its baseline, where the cap binds hardest.
-  options->SetIntegerValue("min_refinement_steps", 0);
   options->SetIntegerValue("max_iter", config.max_iterations);
+  if (config.linear_solver == "eigen_ldlt") {
+    // Eigen's LDL^T behind Ipopt's MA27 interface: MUMPS's fixed cost per call dwarfed the
+    // numbers of these ~180-row systems (README, "The NMPC tracker"). Its pivot tolerance
+    // is MA27's alone: fixed, so that Ipopt never refactorises to raise it.
+    install_eigen_ldlt_as_ma27();
+    options->SetStringValue("linear_solver", "ma27");
+    options->SetNumericValue("ma27_pivtolmax", 1e-8);
+    options->SetNumericValue("ma27_la_init_factor", 1.0);  // the sizes asked for are exact
+    options->SetNumericValue("ma27_liw_init_factor", 1.0);
+  } else if (config.linear_solver == "mumps") {
+    options->SetStringValue("linear_solver", "mumps");
+    // MUMPS's scaling and its default ordering cost more than they save on a KKT system of
+    // ~150 rows.
+    options->SetIntegerValue("mumps_scaling", 0);
+    options->SetIntegerValue("mumps_pivot_order", 0);
+    options->SetIntegerValue("mumps_permuting_scaling", 0);
+  } else {
+    throw std::invalid_argument("nmpc: linear_solver '" + config.linear_solver + "' is not eigen_ldlt or mumps");
+  }
+  // Each linear-solver call carries a fixed cost (MUMPS's memory bookkeeping, the save sizes
+  // since skipped by rtgnav_planner's mumps_memory_save.cpp) that dwarfs the numbers of a
+  // ~180-row system: no iterative refinement unless a solve's residual asks for it (Ipopt
+  // still checks every one against residual_ratio_max). Solves 2.34 -> 2.16 ms on the
+  // lunar_paper energy mission, 6.4 -> 5.1 ms on its baseline, where the cap binds hardest
+  // (with MUMPS).
+  options->SetIntegerValue("min_refinement_steps", 0);
   // Warm starts: start near the previous optimum, multipliers included, with little push
   // into the interior and a small barrier parameter.
   options->SetNumericValue("warm_start_bound_push", 1e-6);
@@ -261,6 +279,7 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
                                      std::chrono::duration<double>(deadline_s)));
   // The structure never changes: after the first solve Ipopt re-optimises the same TNLP,
   // keeping its adapter and the linear solver's symbolic analysis.
+  set_eigen_ldlt_constraint_rows(problem.constraints());
   const Ipopt::SmartPtr<Ipopt::TNLP> nlp(GetRawPtr(solver_->problem));
   const Ipopt::ApplicationReturnStatus status =
       solver_->optimised_once ? solver_->app->ReOptimizeTNLP(nlp) : solver_->app->OptimizeTNLP(nlp);

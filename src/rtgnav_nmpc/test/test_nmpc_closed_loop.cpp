@@ -3,7 +3,11 @@
 // 10 % resistance mismatch, and what happens when solves fail or inputs are bad.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "rtgnav_nmpc/nmpc_controller.hpp"
 #include "rtgnav_planner/ipopt_clock.hpp"
@@ -232,27 +236,34 @@ TEST(NmpcController, ItsIpoptReadsTheUserSpaceClock) {
 // MUMPS's save-size bookkeeping is rtgnav_planner's mumps_memory_save.cpp (no walk of its
 // structure), and the solves come out the same to the bit as with MUMPS's own: 60 steps of
 // the figure-eight, the second time with MUMPS's own computation switched back on.
-TEST(NmpcController, MumpsSkipsItsSaveSizesAndSolvesTheSame) {
+// 60 steps along a figure eight on flat ground (power-aware when `power_aware`, under a
+// cap of 110 W that binds), the rover doing what it is told (an Euler step), so a
+// difference in one command shows in every later step.
+std::vector<nmpc::ControlOutput> drive_the_eight(const std::string& linear_solver, bool power_aware = false) {
   const terrain::TerrainGrid map = ground(0.0);
   const terrain::SurfaceMapper mapper(map);
   const FigureEight eight(3.0, 40.0, 8.0);
-  auto drive = [&](std::vector<nmpc::ControlOutput>* outputs) {
-    nmpc::NmpcController controller(generous_deadline());
-    Eigen::Vector3d pose = eight.at(0).pose;
-    for (int i = 0; i < 60; ++i) {
-      outputs->push_back(controller.step(pose, eight, 0.05 * i, nmpc::angles_on(mapper)));
-      // The rover does what it is told (an Euler step), so a difference in one command
-      // shows in every later step.
-      const nmpc::ControlOutput& out = outputs->back();
-      pose += 0.05 * Eigen::Vector3d(out.v_m_s * std::cos(pose.z()), out.v_m_s * std::sin(pose.z()), out.omega_rad_s);
-    }
-  };
-  std::vector<nmpc::ControlOutput> skipped, computed;
+  nmpc::ControllerConfig config = generous_deadline();
+  config.linear_solver = linear_solver;
+  config.nmpc.power_aware = power_aware;
+  nmpc::NmpcController controller(config);
+  if (power_aware) controller.set_power_limit(110.0);
+  std::vector<nmpc::ControlOutput> outputs;
+  Eigen::Vector3d pose = eight.at(0).pose;
+  for (int i = 0; i < 60; ++i) {
+    outputs.push_back(controller.step(pose, eight, 0.05 * i, nmpc::angles_on(mapper)));
+    const nmpc::ControlOutput& out = outputs.back();
+    pose += 0.05 * Eigen::Vector3d(out.v_m_s * std::cos(pose.z()), out.v_m_s * std::sin(pose.z()), out.omega_rad_s);
+  }
+  return outputs;
+}
+
+TEST(NmpcController, MumpsSkipsItsSaveSizesAndSolvesTheSame) {
   const long before = planner::mumps_memory_save_calls();
-  drive(&skipped);
+  const std::vector<nmpc::ControlOutput> skipped = drive_the_eight("mumps");
   const long calls = planner::mumps_memory_save_calls() - before;
   ASSERT_TRUE(planner::set_mumps_memory_save_computed(true)) << "MUMPS's own DMUMPS_COMPUTE_MEMORY_SAVE not found";
-  drive(&computed);
+  const std::vector<nmpc::ControlOutput> computed = drive_the_eight("mumps");
   planner::set_mumps_memory_save_computed(false);
   int iterations = 0;
   for (size_t i = 0; i < skipped.size(); ++i) {
@@ -265,6 +276,49 @@ TEST(NmpcController, MumpsSkipsItsSaveSizesAndSolvesTheSame) {
   std::printf("nmpc: %ld save-size calls in %d iterations\n", calls, iterations);
   // Each iteration factorises at least once and solves at least once, each call asking.
   EXPECT_GE(calls, 2L * iterations);
+}
+
+// Eigen's LDL^T in MA27's place (the default) against MUMPS on the same closed loops: both
+// solve the same problems to Ipopt's tolerance, so the commands agree to well under the
+// rovers' resolution, and MUMPS is not called at all.
+TEST(NmpcController, EigensLdltAndMumpsTrackTheSame) {
+  for (const bool power_aware : {false, true}) {
+    const long before = planner::mumps_memory_save_calls();
+    const std::vector<nmpc::ControlOutput> eigen = drive_the_eight("eigen_ldlt", power_aware);
+    EXPECT_EQ(planner::mumps_memory_save_calls(), before) << "MUMPS called with linear_solver eigen_ldlt";
+    const std::vector<nmpc::ControlOutput> mumps = drive_the_eight("mumps", power_aware);
+    int eigen_iterations = 0, mumps_iterations = 0;
+    double largest_difference = 0.0;
+    for (size_t i = 0; i < eigen.size(); ++i) {
+      ASSERT_EQ(int(eigen[i].source), int(nmpc::CommandSource::Solved)) << "step " << i << ": " << eigen[i].warning;
+      ASSERT_EQ(int(mumps[i].source), int(nmpc::CommandSource::Solved)) << "step " << i << ": " << mumps[i].warning;
+      largest_difference = std::max({largest_difference, std::abs(eigen[i].v_m_s - mumps[i].v_m_s),
+                                     std::abs(eigen[i].omega_rad_s - mumps[i].omega_rad_s)});
+      eigen_iterations += eigen[i].iterations;
+      mumps_iterations += mumps[i].iterations;
+    }
+    std::printf("power_aware %d: largest command difference %.2e, iterations %d (Eigen) and %d (MUMPS)\n",
+                int(power_aware), largest_difference, eigen_iterations, mumps_iterations);
+    EXPECT_LT(largest_difference, 1e-4);
+    EXPECT_LE(eigen_iterations, mumps_iterations * 11 / 10);
+    if (power_aware) {  // the cap bound: slower than the same loop without power rows
+      const std::vector<nmpc::ControlOutput> free = drive_the_eight("eigen_ldlt", false);
+      double slowed_m_s = 0.0;
+      for (size_t i = 0; i < eigen.size(); ++i) slowed_m_s = std::max(slowed_m_s, free[i].v_m_s - eigen[i].v_m_s);
+      EXPECT_GT(slowed_m_s, 0.01);
+    }
+  }
+}
+
+TEST(NmpcController, RefusesAnUnknownLinearSolverByName) {
+  nmpc::ControllerConfig config;
+  config.linear_solver = "ma57";
+  try {
+    nmpc::NmpcController controller(config);
+    FAIL() << "constructed with linear_solver ma57";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("'ma57'"), std::string::npos) << error.what();
+  }
 }
 
 // An infeasible bound (a cap below the base load) injected mid-run: the controller follows

@@ -33,7 +33,8 @@ rtgnav_testing::FixtureOptions untimed() {
 }
 
 // untimed() with one parameter more.
-rtgnav_testing::FixtureOptions untimed_with(const char* name, double value) {
+template <typename Value>
+rtgnav_testing::FixtureOptions untimed_with(const char* name, Value value) {
   rtgnav_testing::FixtureOptions options = untimed();
   options.parameters.emplace_back(name, value);
   return options;
@@ -486,6 +487,15 @@ TEST(NmpcTrackerComponent, RefusesAStreamSlowerThanItsControlSteps) {
     ADD_FAILURE() << "accepted command_rate_hz 10 with control_rate_hz 20";
   } catch (const std::exception& error) {
     EXPECT_NE(std::string(error.what()).find("command_rate_hz"), std::string::npos) << error.what();
+  }
+}
+
+TEST(NmpcTrackerComponent, RefusesAnUnknownLinearSolverByName) {
+  try {
+    ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", untimed_with("linear_solver", std::string("ma57")));
+    ADD_FAILURE() << "accepted linear_solver ma57";
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find("'linear_solver' is 'ma57'"), std::string::npos) << error.what();
   }
 }
 

@@ -41,6 +41,9 @@ struct ControllerConfig {
   double turn_done_rad = 0.2;      // turn in place at most turn_rate_rad_s until it is this close to ahead
   double tolerance = 1e-5;         // Ipopt tol (1e-6 doubles the iterations, same tracking)
   int max_iterations = 100;
+  // The KKT systems' solver: "eigen_ldlt" (Eigen's sparse LDL^T in MA27's place,
+  // eigen_ldlt_as_ma27.hpp: 30-40 % faster solves here) or "mumps" (Debian's Ipopt's own).
+  std::string linear_solver = "eigen_ldlt";
   // The bias is an exponential mean of measured - model samples with this time constant: a
   // patch of ground that resists more is learnt within 0.15 s (samples at 100 Hz; a sensor's
   // noise sigma leaves sqrt(dt / 2 tau) sigma = 0.32 sigma in it). Chosen on lunar_paper's
