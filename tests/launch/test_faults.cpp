@@ -8,6 +8,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -42,6 +43,20 @@ pid_t last_pid_of(const std::string& launch_output, const std::string& name) {
     if (pid_at != std::string::npos) pid = std::stoi(line.substr(pid_at + 26));
   }
   return pid;
+}
+
+// The lines of `text` that hold a warning or an error, at most the last 200.
+std::string warnings_of(const std::string& text) {
+  std::vector<std::string> lines;
+  for (size_t begin = 0; begin < text.size();) {
+    const size_t end = std::min(text.find('\n', begin), text.size());
+    const std::string line = text.substr(begin, end - begin);
+    if (line.find("[WARN]") != std::string::npos || line.find("[ERROR]") != std::string::npos) lines.push_back(line);
+    begin = end + 1;
+  }
+  std::string out;
+  for (size_t i = lines.size() > 200 ? lines.size() - 200 : 0; i < lines.size(); ++i) out += lines[i] + "\n";
+  return out;
 }
 
 size_t count_of(const std::string& text, const std::string& what) {
@@ -192,7 +207,9 @@ class LaunchedMission {
     EXPECT_LE(run["p_pmax_w"].as<double>(), cap_w);
     // With planner and controller 8 W under the cap, 356 runs here drew at most 199.6 W, their
     // peaks mostly away from the kill and the respawn (README, "Faults").
-    EXPECT_LE(run["p_tmax_w"].as<double>(), cap_w);
+    // Over it, the graph's warnings (late or failed solves, the deadman) tell the fault's
+    // part from the real-time regime's.
+    EXPECT_LE(run["p_tmax_w"].as<double>(), cap_w) << "the graph's warnings:\n" << warnings_of(graph);
     // The killed process had no shared memory to leave locked: the split launch runs every
     // process over UDP only (RTGNAV_SHARED_MEMORY=0 in its side files).
     EXPECT_TRUE(killed_segment_locks_.empty()) << killed_name_ << " had a segment in /dev/shm";
