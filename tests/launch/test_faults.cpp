@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
@@ -196,6 +197,7 @@ class LaunchedMission {
     const std::string result = evaluate_.output();
     const std::string graph = output_at_end_ = launch_.output();
     EXPECT_EQ(launch_.interrupt(30s), 0);
+    if (!kept_output_dir().empty()) std::ofstream(kept_output_dir() + "/graph.log") << launch_.output();
     EXPECT_EQ(code, 0) << result << "\nthe graph's output:\n" << graph.substr(graph.size() > 30000 ? graph.size() - 30000 : 0);
     if (code != 0 || result.find('{') == std::string::npos) return YAML::Node();
     const YAML::Node run = YAML::Load(result.substr(result.find('{')));
@@ -217,13 +219,16 @@ class LaunchedMission {
   }
 
  private:
-  // RTGNAV_FAULTS_OUT=DIR keeps each run's series and plots (`rtgnav evaluate --out`) in
-  // DIR/<test name>, to look at a respawn's power transient.
+  // RTGNAV_FAULTS_OUT=DIR keeps each run's series and plots (`rtgnav evaluate --out`) and
+  // the graph's output (graph.log) in DIR/<test name>, to look at a respawn's power
+  // transient or a plan's detour.
+  static std::string kept_output_dir() {
+    const char* out = std::getenv("RTGNAV_FAULTS_OUT");
+    return out == nullptr ? "" : std::string(out) + "/" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  }
   static std::vector<std::string> evaluate_arguments() {
     std::vector<std::string> args = {"evaluate", kScenario, "--json", "--graph-wait", "60"};
-    if (const char* out = std::getenv("RTGNAV_FAULTS_OUT")) {
-      args.insert(args.end(), {"--out", std::string(out) + "/" + ::testing::UnitTest::GetInstance()->current_test_info()->name()});
-    }
+    if (!kept_output_dir().empty()) args.insert(args.end(), {"--out", kept_output_dir()});
     return args;
   }
   static std::vector<std::string> arguments(const std::vector<std::string>& launch_args) {

@@ -1,5 +1,5 @@
 #pragma once
-// Eigen's sparse LDL^T (SimplicialLDLT, AMD ordering) in the place of HSL's MA27 under
+// Eigen's sparse LDL^T (SimplicialLDLT, in an AMD-based order) in the place of HSL's MA27 under
 // Debian's Ipopt 3.11, for the NMPC's small KKT systems.
 //
 // Debian's Ipopt links MUMPS only and ships none of the headers a custom linear solver
