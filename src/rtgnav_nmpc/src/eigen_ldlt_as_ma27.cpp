@@ -14,8 +14,10 @@ namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
-// MA27's INFO(1) values Ipopt tells apart (1-based in MA27's documentation).
-constexpr int kOk = 0, kIndexOutOfRange = 1, kIwTooSmall = -3, kATooSmall = -4, kSingular = -5;
+// MA27's INFO(1) values Ipopt tells apart (1-based in MA27's documentation); any other
+// nonzero one stops Ipopt's solve with a fatal error (kFailed: an exception here, such as
+// std::bad_alloc, which must not cross the C boundary).
+constexpr int kOk = 0, kIndexOutOfRange = 1, kIwTooSmall = -3, kATooSmall = -4, kSingular = -5, kFailed = -1;
 
 // A pivot this small against the largest entry of its row is taken as zero: as "singular",
 // Ipopt perturbs the system instead of taking a step of huge multipliers.
@@ -69,9 +71,10 @@ bool pivots_are_nonzero(const SparseMatrix& lower, const Eigen::VectorXd& d) {
 
 thread_local int constraint_rows = 0;
 
-// AMD's order, each of the last `duals` rows (constraint rows) moved to just after the last
-// of its primal neighbours: its pivot is then -delta_c less J H^-1 J^T over them, never
-// delta_c alone (eliminated first, such a row made pivots of 1/delta_c in its neighbours).
+// AMD's order, each of the last `duals` rows (constraint rows) moved after the last of its
+// primal neighbours (to just after it, where AMD had the row earlier): its pivot is then
+// -delta_c less J H^-1 J^T over them, never delta_c alone (eliminated first, such a row
+// made pivots of 1/delta_c in its neighbours).
 Eigen::VectorXi elimination_order(const SparseMatrix& lower, int duals) {
   const int n = int(lower.rows());
   const SparseMatrix full = SparseMatrix(lower.selfadjointView<Eigen::Lower>());
@@ -138,8 +141,8 @@ void rtgnav_ma27ad(int* n, int* nz, const int* irn, const int* icn, int*, int*, 
     const int nnz_l = int(analysis.matrixL().nestedExpression().nonZeros());
     info[4] = a_needed(*n, *nz, nnz_l);
     info[5] = iw_needed(*n, nnz_l);
-  } catch (...) {  // std::bad_alloc: Ipopt stops on any nonzero INFO(1)
-    info[0] = kATooSmall;
+  } catch (...) {
+    info[0] = kFailed;
   }
 }
 
@@ -190,9 +193,8 @@ void rtgnav_ma27bd(int* n, int* nz, const int* irn, const int* icn, double* a, i
     std::copy(l.valuePtr(), l.valuePtr() + nnz_l, a + *nz + *n);
     info[14] = int((d.array() < 0.0).count());
     info[0] = kOk;
-  } catch (...) {
-    info[0] = kATooSmall;
-    info[1] = *la;
+  } catch (...) {  // not "too small": Ipopt would grow A and call again
+    info[0] = kFailed;
   }
 }
 
@@ -202,18 +204,22 @@ void rtgnav_ma27cd(int* n, double* a, int*, int* iw, int*, double*, int*, double
     std::fill(rhs, rhs + *n, std::nan(""));
     return;
   }
-  const int nz = iw[IwHeader::kNzAt], nnz_l = iw[IwHeader::kNnzLAt];
-  const int* order = iw + IwHeader::kSize;
-  int* outer = iw + IwHeader::kSize + *n;
-  const Eigen::Map<const Eigen::VectorXd> d(a + nz, *n);
-  const Eigen::Map<const SparseMatrix> l(*n, *n, nnz_l, outer, outer + *n + 1, a + nz + *n);
-  thread_local Eigen::VectorXd y;
-  y.resize(*n);
-  for (int i = 0; i < *n; ++i) y[order[i]] = rhs[i];
-  l.triangularView<Eigen::UnitLower>().solveInPlace(y);
-  y.array() /= d.array();
-  l.transpose().triangularView<Eigen::UnitUpper>().solveInPlace(y);
-  for (int i = 0; i < *n; ++i) rhs[i] = y[order[i]];
+  try {
+    const int nz = iw[IwHeader::kNzAt], nnz_l = iw[IwHeader::kNnzLAt];
+    const int* order = iw + IwHeader::kSize;
+    int* outer = iw + IwHeader::kSize + *n;
+    const Eigen::Map<const Eigen::VectorXd> d(a + nz, *n);
+    const Eigen::Map<const SparseMatrix> l(*n, *n, nnz_l, outer, outer + *n + 1, a + nz + *n);
+    thread_local Eigen::VectorXd y;
+    y.resize(*n);
+    for (int i = 0; i < *n; ++i) y[order[i]] = rhs[i];
+    l.triangularView<Eigen::UnitLower>().solveInPlace(y);
+    y.array() /= d.array();
+    l.transpose().triangularView<Eigen::UnitUpper>().solveInPlace(y);
+    for (int i = 0; i < *n; ++i) rhs[i] = y[order[i]];
+  } catch (...) {  // MA27CD reports nothing: a result the residual check refuses
+    std::fill(rhs, rhs + *n, std::nan(""));
+  }
 }
 
 }  // extern "C"

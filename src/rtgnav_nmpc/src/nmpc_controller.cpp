@@ -278,7 +278,8 @@ ControlOutput NmpcController::step(const Eigen::Vector3d& pose, const TrackingRe
   problem.set_deadline(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                      std::chrono::duration<double>(deadline_s)));
   // The structure never changes: after the first solve Ipopt re-optimises the same TNLP,
-  // keeping its adapter and the linear solver's symbolic analysis.
+  // keeping its adapter (Ipopt 3.11 redoes the linear solver's analysis each time, which
+  // reads the constraint-row count set here).
   set_eigen_ldlt_constraint_rows(problem.constraints());
   const Ipopt::SmartPtr<Ipopt::TNLP> nlp(GetRawPtr(solver_->problem));
   const Ipopt::ApplicationReturnStatus status =

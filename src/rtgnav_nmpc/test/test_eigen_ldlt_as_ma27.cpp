@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -201,6 +202,19 @@ TEST(EigenLdltAsMa27, ReportsASingularSystemAsMa27Does) {
   k.col(11).setZero();
   Ma27 ma27(triplets_of(k), 4);
   EXPECT_EQ(ma27.factorise(), -5) << "MA27's 'singular' (Ipopt then perturbs the system)";
+}
+
+// [[3, 1], [1, c]] with c one rounding step above 1/3: in either order the second pivot is
+// a rounding step (about 6e-17 against entries of 1-3), not the exact zero Eigen itself
+// reports: the row-relative test must call it singular.
+TEST(EigenLdltAsMa27, ReportsAPivotOfRoundingSizeAsSingular) {
+  Eigen::MatrixXd k(2, 2);
+  k << 3.0, 1.0, 1.0, std::nextafter(1.0 / 3.0, 1.0);
+  Ma27 ma27(triplets_of(k), 0);
+  EXPECT_EQ(ma27.factorise(), -5);
+  k(1, 1) = 0.5;  // well away from singular
+  Ma27 regular(triplets_of(k), 0);
+  EXPECT_EQ(regular.factorise(), 0);
 }
 
 TEST(EigenLdltAsMa27, RefusesIndicesOutOfRangeAndWorkspacesTooSmall) {
