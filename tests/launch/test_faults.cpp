@@ -207,8 +207,8 @@ class LaunchedMission {
                                                          "respawns and dies again)\n" << graph.substr(0, 6000);
     const double cap_w = run["power_limit_w"].as<double>();
     EXPECT_LE(run["p_pmax_w"].as<double>(), cap_w);
-    // With planner and controller 8 W under the cap, 356 runs here drew at most 199.6 W, their
-    // peaks mostly away from the kill and the respawn (README, "Faults").
+    // With planner and controller 8 W under the cap, 434 runs here drew at most 199.6 W but
+    // one (200.37 W), their peaks mostly away from the kill and the respawn (README, "Faults").
     // Over it, the graph's warnings (late or failed solves, the deadman) tell the fault's
     // part from the real-time regime's.
     EXPECT_LE(run["p_tmax_w"].as<double>(), cap_w) << "the graph's warnings:\n" << warnings_of(graph);

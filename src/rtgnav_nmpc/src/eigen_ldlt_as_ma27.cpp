@@ -38,7 +38,8 @@ int a_needed(int n, int nz, int nnz_l) { return nz + n + nnz_l; }
 // one is given. False if an index is out of 1..n.
 bool lower_matrix(int n, int nz, const int* irn, const int* icn, const double* values, const int* order,
                   SparseMatrix& out) {
-  std::vector<Eigen::Triplet<double, int>> triplets;
+  thread_local std::vector<Eigen::Triplet<double, int>> triplets;  // reused: a call per Ipopt iteration
+  triplets.clear();
   triplets.reserve(size_t(nz));
   for (int k = 0; k < nz; ++k) {
     if (irn[k] < 1 || irn[k] > n || icn[k] < 1 || icn[k] > n) return false;
@@ -56,7 +57,8 @@ bool lower_matrix(int n, int nz, const int* irn, const int* icn, const double* v
 // Per row, as the rows' scales differ by up to 1e26 once Ipopt's inertia correction adds
 // its 1e20 to the primal diagonal.
 bool pivots_are_nonzero(const SparseMatrix& lower, const Eigen::VectorXd& d) {
-  Eigen::VectorXd row_largest = Eigen::VectorXd::Zero(d.size());
+  thread_local Eigen::VectorXd row_largest;
+  row_largest.setZero(d.size());
   for (int j = 0; j < lower.outerSize(); ++j) {
     for (SparseMatrix::InnerIterator it(lower, j); it; ++it) {
       row_largest[it.row()] = std::max(row_largest[it.row()], std::abs(it.value()));

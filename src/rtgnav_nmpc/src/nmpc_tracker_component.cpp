@@ -80,11 +80,8 @@ class NmpcTrackerComponent : public Node {
     config.deadline_s = declare_parameter<double>("deadline_s", config.deadline_s);
     config.cold_deadline_s = declare_parameter<double>("cold_deadline_s", config.cold_deadline_s);
     config.max_failures = int(declare_parameter<int64_t>("max_failures", config.max_failures));
+    // Checked by the controller itself (an unknown one is refused by name when it is made).
     config.linear_solver = declare_parameter<std::string>("linear_solver", config.linear_solver);
-    if (config.linear_solver != "eigen_ldlt" && config.linear_solver != "mumps") {
-      throw std::invalid_argument("nmpc_tracker: parameter 'linear_solver' is '" + config.linear_solver +
-                                  "' (eigen_ldlt, mumps)");
-    }
     config.speed_lag_threshold_m_s = declare_parameter<double>("speed_lag_threshold_m_s", config.speed_lag_threshold_m_s);
     if (!(config.speed_lag_threshold_m_s >= 0)) {
       throw std::invalid_argument("nmpc_tracker: parameter 'speed_lag_threshold_m_s' must be >= 0");

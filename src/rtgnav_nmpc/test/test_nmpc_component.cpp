@@ -495,7 +495,7 @@ TEST(NmpcTrackerComponent, RefusesAnUnknownLinearSolverByName) {
     ComponentFixture fixture("rtgnav_nmpc::NmpcTrackerComponent", untimed_with("linear_solver", std::string("ma57")));
     ADD_FAILURE() << "accepted linear_solver ma57";
   } catch (const std::exception& error) {
-    EXPECT_NE(std::string(error.what()).find("'linear_solver' is 'ma57'"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("linear_solver 'ma57'"), std::string::npos) << error.what();
   }
 }
 
