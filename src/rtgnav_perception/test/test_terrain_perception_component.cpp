@@ -176,6 +176,12 @@ TEST(TerrainPerceptionComponent, SeedsTheMapFromAPriorOnItsTopicAndRefusesAMalfo
 
 namespace {
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define RTGNAV_SANITIZER_ALLOCATOR 1
+// The heap the sanitizer's allocator counts as in use (GCC installs no header for it).
+extern "C" size_t __sanitizer_get_current_allocated_bytes();
+#endif
+
 // Resident memory of this process [MiB], from /proc/self/status.
 double resident_mib() {
   std::ifstream status("/proc/self/status");
@@ -189,6 +195,19 @@ double resident_mib() {
     status.ignore(1 << 12, '\n');
   }
   return NAN;
+}
+
+// What the flood test holds flat [MiB]: resident memory; under AddressSanitizer or
+// ThreadSanitizer the heap in use by their allocator's count, since there resident memory
+// grows with what the runtime keeps beside the heap (ASan's 256 MiB quarantine of freed
+// blocks: 275 MiB more; TSan's shadow of every new heap address: 208 MiB more, both with the
+// queue bounded).
+double memory_in_use_mib() {
+#ifdef RTGNAV_SANITIZER_ALLOCATOR
+  return double(__sanitizer_get_current_allocated_bytes()) / (1024.0 * 1024.0);
+#else
+  return resident_mib();
+#endif
 }
 
 std::shared_ptr<rtgnav::SubscriptionBase> subscription_to(rtgnav::Node& node, const std::string& topic) {
@@ -206,6 +225,13 @@ std::shared_ptr<rtgnav::SubscriptionBase> subscription_to(rtgnav::Node& node, co
 // grids, 500 of 500 taken, as at 0.2 m before). Its queue keeps the newest 5
 // (points_queue_depth): memory stays flat, every cloud is either taken or counted as
 // dropped, and the map still grows and is published meanwhile.
+// Under ThreadSanitizer a 0.1 m octree, which it slows past the flood's rate all the same:
+// at 0.05 m it took 6 clouds in 40 s, none of them inserted by the flood's halfway point.
+#ifdef __SANITIZE_THREAD__
+constexpr double kFloodOctreeResolutionM = 0.1;
+#else
+constexpr double kFloodOctreeResolutionM = 0.05;
+#endif
 TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCountsWhatItDrops) {
   rtgnav_test::isolate_dds();
   auto perception_context = rtgnav::Context::make();
@@ -213,8 +239,8 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
   auto perception = rtgnav::load_component(
       kComponent, rtgnav::NodeOptions().with_context(perception_context)
                       .append_parameter_override("map.size_m", std::vector<double>{30.0, 30.0})
-                      .append_parameter_override("octree_resolution_m", 0.05)
-                      .append_parameter_override("filter.voxel_leaf_m", 0.05));
+                      .append_parameter_override("octree_resolution_m", kFloodOctreeResolutionM)
+                      .append_parameter_override("filter.voxel_leaf_m", kFloodOctreeResolutionM));
   auto sensor = std::make_shared<rtgnav::Node>("flood_sensor", rtgnav::NodeOptions().with_context(sensor_context));
   auto points = sensor->create_publisher<sensor_msgs::msg::PointCloud2>("/points", rtgnav::SensorDataQoS());
   auto odom = sensor->create_publisher<nav_msgs::msg::Odometry>("/odom", rtgnav::SensorDataQoS());
@@ -235,7 +261,9 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
 
   Recording scan = record_scan(15, 15, 0, rtgnav::Time(0), 1024);
   constexpr int kClouds = 500;  // 10 s at 50 Hz
-  double rss_after_2_s = NAN;
+  // From 2 s in, once a map is out: the octree of the scan built (under AddressSanitizer the
+  // first insertion ends after 2 s, and sampled at 2 s the heap grew by its 19 MiB after).
+  double memory_from_mib = NAN;
   uint32_t version_at_half = 0;  // the last map seen halfway through the flood
   auto tick = std::chrono::steady_clock::now();
   for (int i = 0; i < kClouds; ++i) {
@@ -248,7 +276,10 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
     scan.cloud.header().stamp(stamp);
     odom->publish(scan.odom);
     points->publish(scan.cloud);
-    if (i == 100) rss_after_2_s = resident_mib();
+    if (i >= 100 && std::isnan(memory_from_mib)) {
+      std::lock_guard<std::mutex> lock(maps_mutex);
+      if (!maps.empty()) memory_from_mib = memory_in_use_mib();
+    }
     tick += 20ms;
     std::this_thread::sleep_until(tick);
   }
@@ -259,26 +290,30 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
   rtgnav_test::wait_until([&] {
     return cloud_subscription->dds_message_count() + cloud_subscription->dropped_message_count() >= uint64_t(kClouds - 5);
   }, std::chrono::seconds(30));
-  const double rss_end = resident_mib();
+  const double memory_end_mib = memory_in_use_mib();
   perception_executor.cancel();
   sensor_executor.cancel();
   perception_thread.join();
   sensor_thread.join();
 
   const uint64_t taken = cloud_subscription->dds_message_count(), dropped = cloud_subscription->dropped_message_count();
-  std::printf("%d clouds of %zu bytes published: %llu taken, %llu dropped; resident %.1f MiB after 2 s, "
+  std::printf("%d clouds of %zu bytes published: %llu taken, %llu dropped; %s %.1f MiB from 2 s in and a map, "
               "%.1f MiB at the end\n",
               kClouds, scan.cloud.data().size(), static_cast<unsigned long long>(taken),
-              static_cast<unsigned long long>(dropped), rss_after_2_s, rss_end);
+              static_cast<unsigned long long>(dropped),
+#ifdef RTGNAV_SANITIZER_ALLOCATOR
+              "heap in use",
+#else
+              "resident",
+#endif
+              memory_from_mib, memory_end_mib);
   EXPECT_GT(dropped, 0u) << "a 50 Hz flood is more than a 0.1 m octree can take";
   EXPECT_GE(taken, 2u) << "the flood is taken from, not only dropped";
   // Every cloud taken or counted; the ones a best-effort link lost before the first taken
   // one would not be (none expected on loopback).
   EXPECT_LE(taken + dropped, uint64_t(kClouds));
   EXPECT_GE(taken + dropped, uint64_t(kClouds - 5));
-#ifndef __SANITIZE_ADDRESS__
-  EXPECT_LT(rss_end - rss_after_2_s, 50.0) << "a queue of 5 clouds: memory stays flat";
-#endif  // AddressSanitizer keeps freed memory in its 256 MiB quarantine: there RSS grew by 275 MiB
+  EXPECT_LT(memory_end_mib - memory_from_mib, 50.0) << "a queue of 5 clouds: memory stays flat";
   std::lock_guard<std::mutex> lock(maps_mutex);
   ASSERT_FALSE(maps.empty());
   std::printf("map version %u halfway, %u at the end\n", unsigned(version_at_half), unsigned(maps.back()));
