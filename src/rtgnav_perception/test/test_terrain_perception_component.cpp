@@ -174,13 +174,13 @@ TEST(TerrainPerceptionComponent, SeedsTheMapFromAPriorOnItsTopicAndRefusesAMalfo
 
 }  // namespace
 
-namespace {
-
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define RTGNAV_SANITIZER_ALLOCATOR 1
 // The heap the sanitizer's allocator counts as in use (GCC installs no header for it).
 extern "C" size_t __sanitizer_get_current_allocated_bytes();
 #endif
+
+namespace {
 
 // Resident memory of this process [MiB], from /proc/self/status.
 double resident_mib() {
@@ -199,9 +199,8 @@ double resident_mib() {
 
 // What the flood test holds flat [MiB]: resident memory; under AddressSanitizer or
 // ThreadSanitizer the heap in use by their allocator's count, since there resident memory
-// grows with what the runtime keeps beside the heap (ASan's 256 MiB quarantine of freed
-// blocks: 275 MiB more; TSan's shadow of every new heap address: 208 MiB more, both with the
-// queue bounded).
+// grows with what the runtime keeps beside the heap (ASan's quarantine of freed blocks,
+// TSan's shadow memory, probably) with the queue bounded all the same.
 double memory_in_use_mib() {
 #ifdef RTGNAV_SANITIZER_ALLOCATOR
   return double(__sanitizer_get_current_allocated_bytes()) / (1024.0 * 1024.0);
@@ -226,7 +225,7 @@ std::shared_ptr<rtgnav::SubscriptionBase> subscription_to(rtgnav::Node& node, co
 // (points_queue_depth): memory stays flat, every cloud is either taken or counted as
 // dropped, and the map still grows and is published meanwhile.
 // Under ThreadSanitizer a 0.1 m octree, which it slows past the flood's rate all the same:
-// at 0.05 m it took 6 clouds in 40 s, none of them inserted by the flood's halfway point.
+// at 0.05 m it inserted no cloud by the flood's halfway point.
 #ifdef __SANITIZE_THREAD__
 constexpr double kFloodOctreeResolutionM = 0.1;
 #else
@@ -261,8 +260,8 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
 
   Recording scan = record_scan(15, 15, 0, rtgnav::Time(0), 1024);
   constexpr int kClouds = 500;  // 10 s at 50 Hz
-  // From 2 s in, once a map is out: the octree of the scan built (under AddressSanitizer the
-  // first insertion ends after 2 s, and sampled at 2 s the heap grew by its 19 MiB after).
+  // From 2 s in, once a map is out: the scan's octree built (under AddressSanitizer the first
+  // insertion ends after 2 s; sampled at 2 s, the octree's 19 MiB would count as growth).
   double memory_from_mib = NAN;
   uint32_t version_at_half = 0;  // the last map seen halfway through the flood
   auto tick = std::chrono::steady_clock::now();
@@ -307,12 +306,13 @@ TEST(TerrainPerceptionComponent, AFiftyHertzFloodOfCloudsKeepsMemoryBoundedAndCo
               "resident",
 #endif
               memory_from_mib, memory_end_mib);
-  EXPECT_GT(dropped, 0u) << "a 50 Hz flood is more than a 0.1 m octree can take";
+  EXPECT_GT(dropped, 0u) << "a 50 Hz flood is more than this octree can take";
   EXPECT_GE(taken, 2u) << "the flood is taken from, not only dropped";
   // Every cloud taken or counted; the ones a best-effort link lost before the first taken
   // one would not be (none expected on loopback).
   EXPECT_LE(taken + dropped, uint64_t(kClouds));
   EXPECT_GE(taken + dropped, uint64_t(kClouds - 5));
+  EXPECT_FALSE(std::isnan(memory_from_mib)) << "no map from 2 s in to the flood's end";
   EXPECT_LT(memory_end_mib - memory_from_mib, 50.0) << "a queue of 5 clouds: memory stays flat";
   std::lock_guard<std::mutex> lock(maps_mutex);
   ASSERT_FALSE(maps.empty());
