@@ -15,8 +15,7 @@
 // tiny -delta_c), and its neighbours then 1/delta_c. The order is therefore AMD's with each
 // constraint row moved to just after the last primal row it touches; Ipopt puts the m
 // constraint rows last in its augmented system ([x, s | c, d]), and the caller says how
-// many there are (set_eigen_ldlt_constraint_rows). (Each row goes after the last primal row
-// it touches: just after it where AMD had it earlier.) A zero or tiny pivot is reported as
+// many there are (set_eigen_ldlt_constraint_rows). A zero or tiny pivot is reported as
 // "singular" (Ipopt then perturbs the system); the inertia is the signs of D, exact by
 // Sylvester's law whenever the factorisation exists.
 
