@@ -61,6 +61,7 @@ struct TerrainPerception::Octree {
 TerrainPerception::TerrainPerception(const PerceptionConfig& config) : config_(config) {
   const double res = config.octree_resolution_m;
   if (!(res > 0)) throw std::invalid_argument("perception: octree_resolution_m must be > 0");
+  if (config.surface_fusion_scans < 1) throw std::invalid_argument("perception: surface_fusion_scans must be >= 1");
   octree_ = std::make_unique<Octree>(res);
   octree_->tree.setProbHit(config.occupancy_hit);
   octree_->tree.setProbMiss(config.occupancy_miss);
@@ -73,6 +74,7 @@ TerrainPerception::TerrainPerception(const PerceptionConfig& config) : config_(c
   map_.add_layer(kObserved, 0.0f);
   prior_elevation_ = map_.elevation();
   surface_ = map_.elevation();
+  surface_scans_ = terrain::Layer::Zero(map_.elevation().rows(), map_.elevation().cols());
   scan_top_ = terrain::Layer::Constant(map_.elevation().rows(), map_.elevation().cols(),
                                        -std::numeric_limits<float>::infinity());
   update_traversability(map_, config_.traversability, {0, 0}, {int(map_.cols()) - 1, int(map_.rows()) - 1});
@@ -214,19 +216,25 @@ void TerrainPerception::update_columns(const Eigen::Vector2d& min_m, const Eigen
       const float top = tops(row - lo.y(), col - lo.x());
       const float before = elevation(row, col);
       float& surface = surface_(row, col);
+      float& scans = surface_scans_(row, col);
       float& returned = scan_top_(row, col);
       if (std::isfinite(top)) {
-        // The top voxel says where the surface is to within res; the highest return in it
-        // (this scan's, else the last one kept) says where exactly.
-        if (returned >= top - half - 1e-4f && returned <= top + half + 1e-4f) {
-          surface = returned;
-        } else if (!(surface >= top - half && surface <= top + half)) {
-          surface = top;
+        // The top voxel says where the surface is to within res; the highest returns in it,
+        // averaged over the scans since it became the top, say where exactly.
+        const auto in_top_voxel = [&](float z) { return z >= top - half - 1e-4f && z <= top + half + 1e-4f; };
+        if (!in_top_voxel(surface)) {
+          surface = top;  // a new top voxel: what was averaged lay in another one
+          scans = 0;
+        }
+        if (in_top_voxel(returned)) {
+          scans = std::min(scans + 1, float(config_.surface_fusion_scans));
+          surface += (returned - surface) / scans;  // the first replaces the centre's placeholder
         }
         elevation(row, col) = surface;
         observed(row, col) = 1.0f;
       } else {
         surface = std::numeric_limits<float>::quiet_NaN();
+        scans = 0;
         // Nothing occupied (any more): the prior where there is one, else unknown.
         elevation(row, col) = prior_elevation_(row, col);
         observed(row, col) = 0.0f;

@@ -182,6 +182,116 @@ TEST(TerrainPerception, FreeSpaceClearsABoxThatLeft) {
   EXPECT_LT(highest_over_box(), 0.2f) << "cleared down to the ground";
 }
 
+// One return per scan into a single column, from a sensor 1 m up at the origin: the
+// column's height is the running mean of the returns in its top voxel, reset when the top
+// voxel changes.
+TEST(TerrainPerception, AColumnsHeightIsTheMeanOfItsScansHighestReturns) {
+  auto height_after = [](int fusion_scans, const std::vector<float>& returns_z) {
+    PerceptionConfig config = config_for(10);
+    config.surface_fusion_scans = fusion_scans;
+    TerrainPerception perception(config);
+    Eigen::Isometry3d sensor_pose = Eigen::Isometry3d::Identity();
+    sensor_pose.translate(Eigen::Vector3d(0, 0, 1));
+    for (float z : returns_z) {
+      const std::vector<sim::LidarPoint> point{{3.1f, 3.1f, z - 1.0f, 0}};  // the column x, y in [3.0, 3.2)
+      EXPECT_TRUE(perception.add_scan(view_of(point), sensor_pose).accepted);
+    }
+    const auto& map = perception.map();
+    const auto cell = Eigen::Index(std::floor(3.1 / map.resolution_m()));
+    return double(map.elevation()(cell, cell));
+  };
+  // All in the voxel z in [0, 0.2): 0.05, then (0.05 + 0.09) / 2, then the mean of three.
+  EXPECT_NEAR(height_after(10, {0.05f}), 0.05, 1e-6);
+  EXPECT_NEAR(height_after(10, {0.05f, 0.09f}), 0.07, 1e-6);
+  EXPECT_NEAR(height_after(10, {0.05f, 0.09f, 0.13f}), 0.09, 1e-6);
+  EXPECT_NEAR(height_after(1, {0.05f, 0.09f, 0.13f}), 0.13, 1e-6) << "1 scan: the latest return alone";
+  // Past 2 scans an exponential mean: 0.07 + (0.13 - 0.07) / 2.
+  EXPECT_NEAR(height_after(2, {0.05f, 0.09f, 0.13f}), 0.10, 1e-6);
+  // A return in the voxel above makes it the top: its height alone, not a mean with the old voxel's.
+  EXPECT_NEAR(height_after(10, {0.05f, 0.09f, 0.33f}), 0.33, 1e-6);
+  EXPECT_THROW(TerrainPerception([] {
+                 PerceptionConfig config;
+                 config.surface_fusion_scans = 0;
+                 return config;
+               }()),
+               std::invalid_argument);
+}
+
+// Every cell of the 0.6 m window round (row, col) has a height.
+bool window_known(const terrain::TerrainGrid& map, size_t row, size_t col) {
+  for (int dr = -3; dr <= 3; ++dr) {
+    for (int dc = -3; dc <= 3; ++dc) {
+      if (dr * dr + dc * dc > 9) continue;
+      if (std::isnan(map.elevation()(Eigen::Index(row) + dr, Eigen::Index(col) + dc))) return false;
+    }
+  }
+  return true;
+}
+
+// Driving towards a 22 deg face (under the 25 deg tilt limit), scan after scan: the latest
+// returns alone give each cell a slope that moves by about 1.9 deg from scan to scan, and
+// cells of it flicker over the limit; averaged over 10 scans it holds.
+TEST(TerrainPerception, SurfaceFusionSteadiesTheSlopeFromScanToScan) {
+  const double slope = std::tan(22 * M_PI / 180);
+  const auto truth = grid_from([&](double x, double) { return x > 14 ? slope * (x - 14) : 0.0; });  // a face ahead
+  struct Spread {
+    double median_std_deg, mean_deg;
+    size_t obstacle_flags;  // cells marked over the tilt limit, summed over the late scans
+  };
+  auto spread = [&](int fusion_scans) {
+    PerceptionConfig config = config_for(30);
+    config.surface_fusion_scans = fusion_scans;
+    TerrainPerception perception(config);
+    const auto& map = perception.map();
+    // Cells on the face, 1-3.5 m up it, within 3 m of the rover's line. (Higher up, from
+    // 17.6 m, the cells read 25-28 deg in the late scans either way: a bias, not noise.)
+    std::vector<std::pair<size_t, size_t>> cells;
+    for (size_t row = 0; row < map.rows(); ++row) {
+      for (size_t col = 0; col < map.cols(); ++col) {
+        const Eigen::Vector2d p = map.node_position(col, row);
+        if (p.x() > 15 && p.x() < 17.5 && std::abs(p.y() - 15) < 3) cells.emplace_back(row, col);
+      }
+    }
+    std::vector<std::vector<double>> slopes_deg(cells.size());
+    Spread result{0, 0, 0};
+    for (int i = 0; i <= 30; ++i) {
+      EXPECT_TRUE(scan_into(perception, truth, 6 + 0.2 * i, 15, 0).accepted);  // towards the face, 0.2 m a scan
+      if (i < 15) continue;
+      for (size_t k = 0; k < cells.size(); ++k) {
+        // A fit over a partly known window changes with the cells it has, not with what they measure.
+        if (!window_known(map, cells[k].first, cells[k].second)) continue;
+        const double s = map.layer(perception::kSlope)(cells[k].first, cells[k].second);
+        slopes_deg[k].push_back(s * 180 / M_PI);
+        result.obstacle_flags += map.layer(perception::kTraversability)(cells[k].first, cells[k].second) == 0.0f;
+      }
+    }
+    std::vector<double> stds;
+    for (const auto& series : slopes_deg) {
+      if (series.size() < 8) continue;
+      double mean = 0, square = 0;
+      for (double v : series) mean += v / series.size();
+      for (double v : series) square += (v - mean) * (v - mean) / series.size();
+      stds.push_back(std::sqrt(square));
+      result.mean_deg += mean;
+    }
+    EXPECT_GT(stds.size(), 20u) << "cells with a known window in 8 of the late scans";
+    if (stds.empty()) return result;
+    result.mean_deg /= double(stds.size());
+    std::nth_element(stds.begin(), stds.begin() + stds.size() / 2, stds.end());
+    result.median_std_deg = stds[stds.size() / 2];
+    std::printf("surface_fusion_scans %d: %zu cells of known window, slope %.2f deg, std from scan to scan (median) "
+                "%.2f deg, %zu obstacle flags\n",
+                fusion_scans, stds.size(), result.mean_deg, result.median_std_deg, result.obstacle_flags);
+    return result;
+  };
+  const Spread latest = spread(1), fused = spread(10);
+  EXPECT_GT(latest.median_std_deg, 1.0) << "the noise this mends is there";
+  EXPECT_GT(latest.obstacle_flags, 0u);
+  EXPECT_LT(fused.median_std_deg, 0.5 * latest.median_std_deg);
+  EXPECT_EQ(fused.obstacle_flags, 0u);
+  EXPECT_NEAR(fused.mean_deg, 22.0, 1.0) << "steadier, not biased";
+}
+
 TEST(TerrainPerception, BadCloudsAreRejectedWithAReason) {
   TerrainPerception perception(config_for(30));
   std::vector<sim::LidarPoint> points(100, sim::LidarPoint{NAN, NAN, NAN, 0});

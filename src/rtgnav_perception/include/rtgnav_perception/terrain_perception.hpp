@@ -5,7 +5,7 @@
 //   -> world frame -> the OcTree updated as insertPointCloud(discretize) would (ray-cast
 //   free space, lazy inner nodes; ScanVoxelSets, its voxel sets on bit grids)
 //   -> column tops in the touched area (the top occupied voxel, refined to the highest
-//   return inside it) -> traversability there.
+//   return inside it, averaged over scans) -> traversability there.
 // PCL and OctoMap stay behind this interface (pimpl): users include neither.
 #pragma once
 
@@ -37,6 +37,10 @@ struct PerceptionConfig {
   Eigen::Vector2d map_origin_m{0.0, 0.0};
   Eigen::Vector2d map_size_m{60.0, 60.0};  // the extent kept: bounded memory over a long drive
   double occupancy_hit = 0.7, occupancy_miss = 0.4;
+  // A column's surface is the mean of its last scans' highest returns in the top voxel (an
+  // exponential one past this many): one scan's highest return depends on which rays hit the
+  // column, 0.03 m from scan to scan on a slope, 1.7 deg of slope noise; 1 = the latest alone.
+  int surface_fusion_scans = 10;
   TraversabilityConfig traversability;
 };
 
@@ -78,6 +82,7 @@ class TerrainPerception {
   terrain::TerrainGrid map_;
   terrain::Layer prior_elevation_;  // NaN where there is no prior
   terrain::Layer surface_;          // the surface within each column's top voxel, NaN if none
+  terrain::Layer surface_scans_;    // the scans averaged into surface_ (0: the voxel's centre, none yet)
   terrain::Layer scan_top_;         // the highest return of the current scan per column
   // The heights every ray inserted into the octree spans (origins and returns): bounds its
   // leaves' z without OctoMap's getMetricMin/Max, which walk the whole tree after each scan.
