@@ -221,14 +221,14 @@ void TerrainPerception::update_columns(const Eigen::Vector2d& min_m, const Eigen
       if (std::isfinite(top)) {
         // The top voxel says where the surface is to within res; the highest returns in it,
         // averaged over the scans since it became the top, say where exactly.
-        const auto in_top_voxel = [&](float z) { return z >= top - half - 1e-4f && z <= top + half + 1e-4f; };
-        if (!in_top_voxel(surface)) {
+        if (!(surface >= top - half && surface <= top + half)) {
           surface = top;  // a new top voxel: what was averaged lay in another one
           scans = 0;
         }
-        if (in_top_voxel(returned)) {
+        if (returned >= top - half - 1e-4f && returned <= top + half + 1e-4f) {
           scans = std::min(scans + 1, float(config_.surface_fusion_scans));
-          surface += (returned - surface) / scans;  // the first replaces the centre's placeholder
+          // The first replaces the centre's placeholder (exactly: 1 scan is the latest return).
+          surface = scans == 1 ? returned : surface + (returned - surface) / scans;
         }
         elevation(row, col) = surface;
         observed(row, col) = 1.0f;
