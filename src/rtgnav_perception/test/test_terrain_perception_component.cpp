@@ -150,6 +150,18 @@ TEST(TerrainPerceptionComponent, SurvivesBadCloudsAndKeepsPublishing) {
   EXPECT_GE(map.count(), before + 3) << "still publishing at 2 Hz";
 }
 
+TEST(TerrainPerceptionComponent, RefusesASurfaceFusionOfNoScansByName) {
+  rtgnav_test::isolate_dds();
+  for (int64_t scans : {int64_t(0), int64_t(1001)}) {
+    try {
+      rtgnav::load_component(kComponent, rtgnav::NodeOptions().append_parameter_override("surface_fusion_scans", scans));
+      ADD_FAILURE() << "surface_fusion_scans " << scans << " was taken";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("surface_fusion_scans"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(TerrainPerceptionComponent, SeedsTheMapFromAPriorOnItsTopicAndRefusesAMalformedOne) {
   ComponentFixture fixture(kComponent, {.parameters = {{"map.size_m", std::vector<double>{30.0, 30.0}},
                                                        {"prior.topic", std::string("/terrain/prior")}}});
