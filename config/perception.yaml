@@ -4,7 +4,7 @@ terrain_perception:
   ros__parameters:
     octree_resolution_m: 0.2      # issue target; 0.1 doubles detail at ~3x the insert time (rtgnav bench perception)
     max_insert_range_m: 20.0      # the LiDAR's range
-    surface_fusion_scans: 10      # a column's height: the mean of its last 10 scans' highest returns (1: the latest; slope noise 1.7 -> 0.5 deg)
+    surface_fusion_scans: 10      # a column's height: the mean of its last 10 scans' highest returns (1: the latest alone; README "Heights averaged over scans")
     map:
       origin_m: [0.0, 0.0]
       size_m: [60.0, 60.0]        # the extent kept: bounded memory over a long drive
