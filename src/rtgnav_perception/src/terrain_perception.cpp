@@ -61,7 +61,9 @@ struct TerrainPerception::Octree {
 TerrainPerception::TerrainPerception(const PerceptionConfig& config) : config_(config) {
   const double res = config.octree_resolution_m;
   if (!(res > 0)) throw std::invalid_argument("perception: octree_resolution_m must be > 0");
-  if (config.surface_fusion_scans < 1) throw std::invalid_argument("perception: surface_fusion_scans must be >= 1");
+  if (config.surface_fusion_scans < 1 || config.surface_fusion_scans > kMaxSurfaceFusionScans) {
+    throw std::invalid_argument("perception: surface_fusion_scans must be 1-" + std::to_string(kMaxSurfaceFusionScans));
+  }
   octree_ = std::make_unique<Octree>(res);
   octree_->tree.setProbHit(config.occupancy_hit);
   octree_->tree.setProbMiss(config.occupancy_miss);
@@ -221,7 +223,10 @@ void TerrainPerception::update_columns(const Eigen::Vector2d& min_m, const Eigen
       if (std::isfinite(top)) {
         // The top voxel says where the surface is to within res; the highest returns in it,
         // averaged over the scans since it became the top, say where exactly.
-        if (!(surface >= top - half && surface <= top + half)) {
+        // A return is taken within 1e-4 m of the voxel; so is a mean kept (strict with 1 scan:
+        // the latest return alone, exactly as before).
+        const float kept_within = config_.surface_fusion_scans > 1 ? 1e-4f : 0.0f;
+        if (!(surface >= top - half - kept_within && surface <= top + half + kept_within)) {
           surface = top;  // a new top voxel: what was averaged lay in another one
           scans = 0;
         }

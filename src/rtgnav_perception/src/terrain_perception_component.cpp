@@ -1,6 +1,7 @@
 // terrain_perception: /points + /odom -> OctoMap -> /terrain/map (rtgnav_msgs/TerrainMap)
 // and /terrain/traversability (nav_msgs/OccupancyGrid: 0-100 cost, -1 unknown), both
 // transient local. rtgnav::perception::TerrainPerception does the work.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -28,9 +29,9 @@ class TerrainPerceptionComponent : public Node {
     PerceptionConfig config;
     config.octree_resolution_m = declare_parameter<double>("octree_resolution_m", 0.2);
     config.max_insert_range_m = declare_parameter<double>("max_insert_range_m", 20.0);
-    const auto fusion_scans = declare_parameter<int64_t>("surface_fusion_scans", config.surface_fusion_scans);
-    if (fusion_scans < 1 || fusion_scans > 1000) throw std::invalid_argument("surface_fusion_scans: must be 1-1000");
-    config.surface_fusion_scans = int(fusion_scans);
+    // (TerrainPerception refuses a value out of range by name; the clamp keeps a huge one huge.)
+    config.surface_fusion_scans = int(std::clamp<int64_t>(
+        declare_parameter<int64_t>("surface_fusion_scans", config.surface_fusion_scans), 0, perception::kMaxSurfaceFusionScans + 1));
     config.map_origin_m = vector2("map.origin_m", {0.0, 0.0});
     config.map_size_m = vector2("map.size_m", {60.0, 60.0});
     auto& f = config.filter;

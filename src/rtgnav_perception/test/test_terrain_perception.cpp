@@ -182,7 +182,7 @@ TEST(TerrainPerception, FreeSpaceClearsABoxThatLeft) {
   EXPECT_LT(highest_over_box(), 0.2f) << "cleared down to the ground";
 }
 
-// One return per scan into a single column, from a sensor 1 m up at the origin: the
+// One return per scan into a single column, from a sensor 1.3 m up at the origin: the
 // column's height is the running mean of the returns in its top voxel, reset when the top
 // voxel changes.
 TEST(TerrainPerception, AColumnsHeightIsTheMeanOfItsScansHighestReturns) {
@@ -191,9 +191,9 @@ TEST(TerrainPerception, AColumnsHeightIsTheMeanOfItsScansHighestReturns) {
     config.surface_fusion_scans = fusion_scans;
     TerrainPerception perception(config);
     Eigen::Isometry3d sensor_pose = Eigen::Isometry3d::Identity();
-    sensor_pose.translate(Eigen::Vector3d(0, 0, 1));
+    sensor_pose.translate(Eigen::Vector3d(0, 0, 1.3));
     for (float z : returns_z) {
-      const std::vector<sim::LidarPoint> point{{3.1f, 3.1f, z - 1.0f, 0}};  // the column x, y in [3.0, 3.2)
+      const std::vector<sim::LidarPoint> point{{3.1f, 3.1f, z - 1.3f, 0}};  // the column x, y in [3.0, 3.2)
       EXPECT_TRUE(perception.add_scan(view_of(point), sensor_pose).accepted);
     }
     const auto& map = perception.map();
@@ -205,6 +205,9 @@ TEST(TerrainPerception, AColumnsHeightIsTheMeanOfItsScansHighestReturns) {
   EXPECT_NEAR(height_after(10, {0.05f, 0.09f}), 0.07, 1e-6);
   EXPECT_NEAR(height_after(10, {0.05f, 0.09f, 0.13f}), 0.09, 1e-6);
   EXPECT_NEAR(height_after(1, {0.05f, 0.09f, 0.13f}), 0.13, 1e-6) << "1 scan: the latest return alone";
+  // To the bit: the return's height in the map frame (0.013 - 1.3 back on the sensor's 1.3 m),
+  // where s + (r - s) from the 0.05 m before would round to the next float.
+  EXPECT_EQ(height_after(1, {0.05f, 0.013f}), double(float(double(0.013f - 1.3f) + 1.3)));
   // Past 2 scans an exponential mean: 0.07 + (0.13 - 0.07) / 2.
   EXPECT_NEAR(height_after(2, {0.05f, 0.09f, 0.13f}), 0.10, 1e-6);
   // A return in the voxel above makes it the top: its height alone, not a mean with the old voxel's.

@@ -150,9 +150,9 @@ TEST(TerrainPerceptionComponent, SurvivesBadCloudsAndKeepsPublishing) {
   EXPECT_GE(map.count(), before + 3) << "still publishing at 2 Hz";
 }
 
-TEST(TerrainPerceptionComponent, RefusesASurfaceFusionOfNoScansByName) {
+TEST(TerrainPerceptionComponent, RefusesASurfaceFusionOutOfRangeByName) {
   rtgnav_test::isolate_dds();
-  for (int64_t scans : {int64_t(0), int64_t(1001)}) {
+  for (int64_t scans : {int64_t(0), int64_t(101), int64_t(1) << 40}) {
     try {
       rtgnav::load_component(kComponent, rtgnav::NodeOptions().append_parameter_override("surface_fusion_scans", scans));
       ADD_FAILURE() << "surface_fusion_scans " << scans << " was taken";

@@ -30,6 +30,10 @@ struct FilterConfig {
   double outlier_stddev = 2.0;
 };
 
+// Past this, a mean's steps per scan fall under the 1e-4 m that counts as a changed height
+// (the traversability is not recomputed for them): at most 100 x 1e-4 = 0.01 m unaccounted.
+inline constexpr int kMaxSurfaceFusionScans = 100;
+
 struct PerceptionConfig {
   FilterConfig filter;
   double octree_resolution_m = 0.2;
@@ -37,9 +41,9 @@ struct PerceptionConfig {
   Eigen::Vector2d map_origin_m{0.0, 0.0};
   Eigen::Vector2d map_size_m{60.0, 60.0};  // the extent kept: bounded memory over a long drive
   double occupancy_hit = 0.7, occupancy_miss = 0.4;
-  // A column's surface is the mean of its last scans' highest returns in the top voxel (an
-  // exponential one past this many): one scan's highest return depends on which rays hit the
-  // column, 0.03 m from scan to scan on a slope, 1.7 deg of slope noise; 1 = the latest alone.
+  // A column's surface: the running mean of its scans' highest returns in the top voxel,
+  // exponential (weight 1/N) once N = surface_fusion_scans have come; one scan's highest
+  // return depends on which rays hit the column. 1 = the latest return alone.
   int surface_fusion_scans = 10;
   TraversabilityConfig traversability;
 };
