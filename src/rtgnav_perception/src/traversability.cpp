@@ -17,7 +17,8 @@ void ensure_layers(terrain::TerrainGrid& grid) {
 }
 
 int window_reach(const terrain::TerrainGrid& grid, const TraversabilityConfig& config) {
-  return std::max(1, int(std::floor(config.window_radius_m / grid.resolution_m())));
+  // (+1e-9: 0.6 / 0.2 is 2.9999999999999996 in doubles; without it 0.6 m gave a 0.4 m window.)
+  return std::max(1, int(std::floor(config.window_radius_m / grid.resolution_m() + 1e-9)));
 }
 
 // Calls evaluate(row, col) for every cell of [min, max] (clamped), each once.

@@ -14,7 +14,7 @@
 namespace rtgnav::perception {
 
 struct TraversabilityConfig {
-  double window_radius_m = 0.6;    // half the rover's 1.2 m length: the scale its wheels feel
+  double window_radius_m = 0.4;    // what every table was measured with (README "Perception": 0.6 m tried)
   int min_cells_for_fit = 5;       // fewer known cells in the window: unknown
   double tilt_max_deg = 25.0;      // rover.limits.tilt_max_deg: a hard obstacle above
   double step_max_m = 0.25;        // rover.limits.step_max_m (wheel radius scale): a hard obstacle above
