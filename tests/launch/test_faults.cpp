@@ -207,7 +207,7 @@ class LaunchedMission {
                                                          "respawns and dies again)\n" << graph.substr(0, 6000);
     const double cap_w = run["power_limit_w"].as<double>();
     EXPECT_LE(run["p_pmax_w"].as<double>(), cap_w);
-    // With planner and controller 8 W under the cap, 514 runs here drew at most 199.6 W but
+    // With planner and controller 8 W under the cap, 578 runs here drew at most 199.6 W but
     // one (200.37 W), their peaks mostly away from the kill and the respawn (README, "Faults").
     // Over it, the graph's warnings (late or failed solves, the deadman) tell the fault's
     // part from the real-time regime's.
