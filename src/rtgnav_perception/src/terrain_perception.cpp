@@ -221,16 +221,15 @@ void TerrainPerception::update_columns(const Eigen::Vector2d& min_m, const Eigen
       float& scans = surface_scans_(row, col);
       float& returned = scan_top_(row, col);
       if (std::isfinite(top)) {
-        // The top voxel says where the surface is to within res; the highest returns in it,
-        // averaged over the scans since it became the top, say where exactly.
-        // A return is taken within 1e-4 m of the voxel; so is a mean kept (strict with 1 scan:
-        // the latest return alone, exactly as before).
-        const float kept_within = config_.surface_fusion_scans > 1 ? 1e-4f : 0.0f;
-        if (!(surface >= top - half - kept_within && surface <= top + half + kept_within)) {
+        // The top voxel says where the surface is to within res; the highest returns in it
+        // (to 1e-4 m: float rounding), averaged over the scans since it became the top, say
+        // where exactly.
+        const auto in_top_voxel = [&](float z) { return z >= top - half - 1e-4f && z <= top + half + 1e-4f; };
+        if (!in_top_voxel(surface)) {
           surface = top;  // a new top voxel: what was averaged lay in another one
           scans = 0;
         }
-        if (returned >= top - half - 1e-4f && returned <= top + half + 1e-4f) {
+        if (in_top_voxel(returned)) {
           scans = std::min(scans + 1, float(config_.surface_fusion_scans));
           // The first replaces the centre's placeholder (exactly: 1 scan is the latest return).
           surface = scans == 1 ? returned : surface + (returned - surface) / scans;

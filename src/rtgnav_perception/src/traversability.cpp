@@ -16,11 +16,6 @@ void ensure_layers(terrain::TerrainGrid& grid) {
   }
 }
 
-int window_reach(const terrain::TerrainGrid& grid, const TraversabilityConfig& config) {
-  // (+1e-9: 0.6 / 0.2 is 2.9999999999999996 in doubles; without it 0.6 m gave a 0.4 m window.)
-  return std::max(1, int(std::floor(config.window_radius_m / grid.resolution_m() + 1e-9)));
-}
-
 // Calls evaluate(row, col) for every cell of [min, max] (clamped), each once.
 template <typename Evaluate>
 void for_cells(const terrain::TerrainGrid& grid, Eigen::Vector2i min_cell, Eigen::Vector2i max_cell, Evaluate&& evaluate) {
@@ -50,7 +45,7 @@ void evaluate_cell(const terrain::TerrainGrid& grid, Layers& layers, const Trave
   terrain::Layer& normal_x = layers.normal_x;
   terrain::Layer& normal_y = layers.normal_y;
   const int cols = int(grid.cols()), rows = int(grid.rows());
-  const int reach = window_reach(grid, config);
+  const int reach = window_reach_cells(grid, config);
   const double res = grid.resolution_m();
   const double tilt_max = config.tilt_max_deg * M_PI / 180.0;
   const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -112,6 +107,11 @@ void evaluate_cell(const terrain::TerrainGrid& grid, Layers& layers, const Trave
 
 }  // namespace
 
+int window_reach_cells(const terrain::TerrainGrid& grid, const TraversabilityConfig& config) {
+  // (+1e-9: 0.6 / 0.2 is 2.9999999999999996 in doubles; without it 0.6 m gave a 0.4 m window.)
+  return std::max(1, int(std::floor(config.window_radius_m / grid.resolution_m() + 1e-9)));
+}
+
 void update_traversability(terrain::TerrainGrid& grid, const TraversabilityConfig& config, Eigen::Vector2i min_cell,
                            Eigen::Vector2i max_cell) {
   ensure_layers(grid);
@@ -123,7 +123,7 @@ void update_traversability_around(terrain::TerrainGrid& grid, const Traversabili
                                   const std::vector<Eigen::Vector2i>& changed) {
   ensure_layers(grid);
   Layers layers(grid);
-  const int reach = window_reach(grid, config);
+  const int reach = window_reach_cells(grid, config);
   // Each cell once, however many changed cells its window holds.
   Eigen::Matrix<uint8_t, Eigen::Dynamic, Eigen::Dynamic> pending =
       Eigen::Matrix<uint8_t, Eigen::Dynamic, Eigen::Dynamic>::Zero(Eigen::Index(grid.rows()), Eigen::Index(grid.cols()));

@@ -220,12 +220,14 @@ TEST(TerrainPerception, AColumnsHeightIsTheMeanOfItsScansHighestReturns) {
                std::invalid_argument);
 }
 
-// Every cell of the 0.6 m window round (row, col) has a height.
-bool window_known(const terrain::TerrainGrid& map, size_t row, size_t col) {
-  for (int dr = -3; dr <= 3; ++dr) {
-    for (int dc = -3; dc <= 3; ++dc) {
-      if (dr * dr + dc * dc > 9) continue;
-      if (std::isnan(map.elevation()(Eigen::Index(row) + dr, Eigen::Index(col) + dc))) return false;
+// Every cell of the slope fit's disc round (row, col) has a height (a cell off the map has none).
+bool window_known(const terrain::TerrainGrid& map, const perception::TraversabilityConfig& config, int row, int col) {
+  const int reach = perception::window_reach_cells(map, config);
+  for (int dr = -reach; dr <= reach; ++dr) {
+    for (int dc = -reach; dc <= reach; ++dc) {
+      const int r = row + dr, c = col + dc;
+      if (dr * dr + dc * dc > reach * reach) continue;
+      if (r < 0 || c < 0 || r >= int(map.rows()) || c >= int(map.cols()) || std::isnan(map.elevation()(r, c))) return false;
     }
   }
   return true;
@@ -262,7 +264,7 @@ TEST(TerrainPerception, SurfaceFusionSteadiesTheSlopeFromScanToScan) {
       if (i < 15) continue;
       for (size_t k = 0; k < cells.size(); ++k) {
         // A fit over a partly known window changes with the cells it has, not with what they measure.
-        if (!window_known(map, cells[k].first, cells[k].second)) continue;
+        if (!window_known(map, config.traversability, int(cells[k].first), int(cells[k].second))) continue;
         const double s = map.layer(perception::kSlope)(cells[k].first, cells[k].second);
         slopes_deg[k].push_back(s * 180 / M_PI);
         result.obstacle_flags += map.layer(perception::kTraversability)(cells[k].first, cells[k].second) == 0.0f;

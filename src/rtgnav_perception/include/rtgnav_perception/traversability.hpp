@@ -31,6 +31,10 @@ inline constexpr const char* kObserved = "observed";
 inline constexpr const char* kNormalX = "normal_x";  // the fitted surface normal's x and y (z = sqrt(1 - x^2 - y^2))
 inline constexpr const char* kNormalY = "normal_y";
 
+// The fit's disc in cells: floor(window_radius_m / resolution), at least 1 (the cells within
+// that many of the centre, by Euclidean distance in cells).
+int window_reach_cells(const terrain::TerrainGrid& grid, const TraversabilityConfig& config);
+
 // Adds the layers if missing and recomputes them for cells in [min, max] (inclusive node
 // indices, clamped to the grid). Elevation NaN = unknown.
 void update_traversability(terrain::TerrainGrid& grid, const TraversabilityConfig& config,
